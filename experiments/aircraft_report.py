@@ -13,6 +13,7 @@ Exposed: ``write_aircraft_report(out_dir, model="wing15", quiet=False) -> dict``
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -20,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from experiments.outputs import save_figure, write_json
-from fdm.battery import Battery, endurance_s
+from fdm.battery import Battery, endurance_s, esc_efficiency, pack
 from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, DEFAULT_MODEL, G0, JSBSimWing, WingInit, WingParams
 from fdm.linmodel import modes, state_matrix
 from fdm.trim import (TrimPoint, max_climb, max_level_speed, min_level_speed, trim_level, trim_turn,
@@ -105,9 +106,15 @@ def fly_turn(model: str, aircraft_dir: Path, bank_rad: float, airspeed_mps: floa
 
 
 def static_thrust(model: str, aircraft_dir: Path, seconds: float = 1.0) -> dict:
-    """Full throttle, airframe held down, fresh pack: thrust after the rpm has settled."""
-    w = _new_wing(model, "3S1P", aircraft_dir,
-                  WingInit(airspeed_mps=0.0, alpha_rad=0.0, up_m=0.5, soc=1.0, settle_s=0.0))
+    """Full throttle, airframe held down, fresh pack: thrust after the rpm has settled.
+
+    The motor and propeller's figure: the ESC's current limit is lifted (on 3S1P it holds the
+    pack at the cells' 6.7 A, which leaves about 3.4 N; docs/power.md).
+    """
+    unlimited = dataclasses.replace(pack("3S1P"), max_current_per_cell_a=1e3)
+    w = JSBSimWing(WingParams(model=model, battery=unlimited),
+                   WingInit(airspeed_mps=0.0, alpha_rad=0.0, up_m=0.5, soc=1.0, settle_s=0.0), seed=0,
+                   aircraft_dir=aircraft_dir)
     w.hold_down(True)
     w.set_controls(0.0, 0.0, 1.0)
     w.step(int(round(seconds / w.dt_s)))
@@ -197,7 +204,7 @@ def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None)
         },
         "conditions": {
             "origin_alt_m": p.origin.alt_m, "height_m": 100.0, "air_density_kg_m3": rho,
-            "trim_soc": TRIM_SOC, "esc_efficiency": p.esc_efficiency,
+            "trim_soc": TRIM_SOC, "esc_efficiency": esc_efficiency(cruise.throttle),  # at the cruise duty
             "avionics_power_w": p.avionics_power_w, "dt_s": p.dt_s,
         },
         "mass_properties_3s1p": mass,

@@ -188,7 +188,7 @@ class SixDofVehicles:
                 ac = self.cfg.aircraft[i].id
                 if s.ground_strike:
                     self._failure = f"ground strike: aircraft {ac} at t={s.time_s:.2f} s"
-                elif s.cut_off:
+                elif s.battery_empty:
                     self._failure = f"battery empty: aircraft {ac} at t={s.time_s:.2f} s"
                 elif not all(math.isfinite(v) for v in (s.east_m, s.north_m, s.up_m, s.roll_rad, s.airspeed_mps)):
                     self._failure = f"diverged: non-finite state of aircraft {ac} at t={s.time_s:.2f} s"

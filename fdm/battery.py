@@ -1,10 +1,11 @@
-"""Battery pack of the 1.5 m wing: 3S1P or 3S2P Panasonic NCR18650B, modelled in Python.
+"""Battery pack of the 1.5 m wing (3S1P or 3S2P Panasonic NCR18650B) and its ESC, in Python.
 
-Owns the pack's electrical state: state of charge, the voltage of one RC pair, charge and
-energy drawn, and the low-voltage cut-off. JSBSim has no battery (its electric engines run
-from a constant supply voltage), so the pack lives here and the JSBSim adapter
-(``fdm/jsbsim_wing.py``) feeds its terminal voltage back to the motor every step. This
-module never touches JSBSim, property names or imperial units: SI only.
+The pack that flies is inside the JSBSim model (``aircraft/wing15/Systems/power.xml``); this
+module is its Python reference: the same equations, used for endurance at a constant power,
+for the pack parameters the adapter writes into the model, and by the test that flies the
+XML pack against it. Owns the pack's electrical state (state of charge, the voltage of one
+RC pair, charge and energy drawn, a latching cut-off for endurance figures) and the ESC's
+efficiency table. It never touches JSBSim, property names or imperial units: SI only.
 
 Model (per cell, scaled by the series/parallel count): open-circuit voltage versus SOC from
 a table, series resistance R0, one RC pair (R1, C1) for the slow polarisation, Coulomb
@@ -25,6 +26,30 @@ NCR18650B_SOC = (0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1
 NCR18650B_OCV_V = (2.50, 3.00, 3.17, 3.30, 3.44, 3.53, 3.61, 3.69, 3.79, 3.88, 3.97, 4.07, 4.18)
 
 
+# ESC efficiency versus applied duty (estimate for the KISS 18A; shape after Gong and
+# Verstraete, AIAA 2017-4955: switching losses weigh most at low duty, none at full duty).
+# The same table is in aircraft/wing15/Systems/power.xml (electrical/esc/efficiency).
+ESC_DUTY = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
+ESC_EFFICIENCY = (0.60, 0.70, 0.80, 0.86, 0.89, 0.91, 0.925, 0.935, 0.945, 0.955, 0.97)
+
+
+def esc_efficiency(duty: float) -> float:
+    """ESC efficiency (output / input power) at an applied duty 0..1."""
+    return _interp(duty, ESC_DUTY, ESC_EFFICIENCY)
+
+
+def esc_input_power_w(motor_power_w: float, duty: float, brake: bool = False) -> float:
+    """Power the ESC draws from the pack for ``motor_power_w`` into the motor (< 0 braking).
+
+    Driving: motor power / efficiency. Braking: efficiency x the regenerated power when the
+    ESC brakes (``brake``), none otherwise (a freewheeling ESC does not reverse the current).
+    """
+    eta = esc_efficiency(duty)
+    if motor_power_w >= 0.0:
+        return motor_power_w / eta
+    return motor_power_w * eta if brake else 0.0
+
+
 @dataclass(frozen=True)
 class BatteryParams:
     """Pack parameters. Per-cell values; the pack is ``series`` x ``parallel`` cells."""
@@ -42,6 +67,9 @@ class BatteryParams:
     # stay below threshold for cutoff_delay_s so a short full-throttle sag does not trip it.
     cutoff_v_per_cell: float = 3.0
     cutoff_delay_s: float = 1.0
+    # Cell current rating (datasheet maximum continuous discharge, 2C): the ESC's soft limit
+    # holds the pack current at max_current_per_cell_a x parallel (and at most the ESC's 18 A).
+    max_current_per_cell_a: float = 6.7
     soc_table: tuple[float, ...] = NCR18650B_SOC
     ocv_table_v: tuple[float, ...] = NCR18650B_OCV_V
 
@@ -158,6 +186,25 @@ class Battery:
             self._below_s = 0.0
         self._refresh()
         return self.v_term
+
+    def step_power(self, power_w: float, dt_s: float) -> float:
+        """Deliver ``power_w`` at the terminals for ``dt_s`` (< 0 charges); returns the voltage.
+
+        The current solves P = I (E - I R0) with E = OCV - v_RC (the root that is continuous
+        through P = 0; past the pack's maximum power it is clamped there), held over the step:
+        the equations of the JSBSim pack (power.xml). No cut-off here: the ESC limits softly.
+        """
+        e = self._ocv - self.v_rc_v
+        disc = max(0.0, e * e - 4.0 * self._r0 * power_w)
+        i = 2.0 * power_w / (e + math.sqrt(disc))
+        v_term = e - i * self._r0
+        self.current_a = i
+        self.charge_drawn_c += i * dt_s
+        self.energy_drawn_j += i * v_term * dt_s
+        self.soc = min(1.0, max(0.0, self.soc - i * dt_s / self._cap_c))
+        self.v_rc_v += (i * self._r1 - self.v_rc_v) * (1.0 - math.exp(-dt_s / self._tau))
+        self._refresh()
+        return v_term
 
     def current_for_power(self, power_w: float) -> float:
         """Current that delivers ``power_w`` at the terminals now (P = I (E - I R0))."""

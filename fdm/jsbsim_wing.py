@@ -2,10 +2,11 @@
 
 Owns the ``FGFDMExec`` of one aircraft, every JSBSim property name and every imperial unit:
 everything it hands out is SI and local ENU (x east, y north, z up), angles in radians,
-yaw and course as ENU angles counter-clockwise from east. It also owns the coupling to the
-Python battery (``fdm.battery``): each step the ESC duty is scaled by the pack voltage
-before it reaches JSBSim's brushless motor, and the pack is drained by the current the motor
-and the avionics draw. It must never import ``autopilot``, ``formation`` or ``experiments``.
+yaw and course as ENU angles counter-clockwise from east. The pack, the ESC and the avionics
+load are part of the JSBSim model (``aircraft/wing15/Systems/power.xml``): this adapter only
+writes the pack's parameters and initial state, opens or closes its drain (closed while the
+airframe is frozen, so trim and settling do not drain it) and reads its state. It must never
+import ``autopilot``, ``formation`` or ``experiments``.
 
 An ``FGFDMExec`` cannot be pickled: build one ``JSBSimWing`` per process.
 
@@ -28,7 +29,7 @@ from pathlib import Path
 
 import jsbsim
 
-from fdm.battery import Battery, BatteryParams, pack
+from fdm.battery import BatteryParams, pack
 
 FT = 0.3048
 LBF = 4.4482216152605
@@ -71,8 +72,8 @@ class WingParams:
     pack: str = "3S1P"
     battery: BatteryParams | None = None  # None: the named pack's defaults
     dt_s: float = 1.0 / 120.0
-    esc_efficiency: float = 0.90  # KISS 18A at 4-6 A and half duty (estimate)
     avionics_power_w: float = 3.0  # autopilot, XBee Pro, GPS, receiver, servos holding (estimate)
+    esc_brake: bool = False  # False: the propeller freewheels at low duty; True: the ESC brakes (and regenerates)
     origin: GeodeticOrigin = field(default_factory=GeodeticOrigin)
 
     def battery_params(self) -> BatteryParams:
@@ -135,16 +136,19 @@ class WingState:
     elevon_left_rad: float  # servo positions, > 0 trailing edge up
     elevon_right_rad: float
     throttle: float  # commanded ESC duty 0..1
+    duty: float  # applied ESC duty: the command times the soft current/voltage limit
+    esc_limit: float  # the ESC's soft limit factor 0..1 (1: not limiting)
     rpm: float  # propeller
     thrust_n: float
     shaft_power_w: float
-    motor_current_a: float  # into the motor (0 when windmilling)
-    current_a: float  # from the pack: motor / ESC efficiency + avionics
+    motor_voltage_v: float  # ESC output: duty x pack voltage (the back-EMF when freewheeling)
+    motor_current_a: float  # into the motor (< 0 braking; about 0 freewheeling)
+    current_a: float  # from the pack: ESC input (motor power / efficiency) + avionics
     voltage_v: float  # pack terminal voltage under load
     soc: float  # state of charge 0..1
     charge_drawn_c: float  # integral of current_a
     energy_drawn_j: float  # integral of current_a x voltage_v
-    cut_off: bool  # low-voltage cut-off tripped: the motor is stopped
+    battery_empty: bool  # SOC reached 0: the ESC is off
     ground_contact: bool  # a contact point touches the ground now
     ground_strike: bool  # a contact point has touched the ground since the last reset
 
@@ -232,11 +236,57 @@ class _Enu:
         return lat, lon, p / math.cos(lat) - nn
 
 
-def _engine_max_volts(aircraft_dir: Path, model: str) -> float:
+def _engine_constants(aircraft_dir: Path, model: str) -> dict[str, float]:
     root = ET.parse(aircraft_dir / model / f"{model}.xml").getroot()
     engine_file = root.find("propulsion/engine").get("file")
     eng = ET.parse(aircraft_dir / "engine" / f"{engine_file}.xml").getroot()
-    return float(eng.findtext("maxvolts"))
+    return {k: float(eng.findtext(tag)) for k, tag in (
+        ("electrical/motor/max-volts", "maxvolts"), ("electrical/motor/kv-rpm-per-v", "velocityconstant"),
+        ("electrical/motor/coil-resistance-ohm", "coilresistance"))}
+
+
+class PackView:
+    """The JSBSim pack seen from Python (SI): its parameters, state and the RC-pair priming.
+
+    The pack is integrated inside JSBSim (power.xml); this view reads its properties and lets
+    the trim load it with a current (RC pair at steady state) without running it.
+    """
+
+    def __init__(self, wing: "JSBSimWing", params: BatteryParams) -> None:
+        self.params = params
+        self._get, self._set = wing._get, wing._set
+
+    @property
+    def soc(self) -> float:
+        return self._get("electrical/battery/soc")
+
+    @property
+    def current_a(self) -> float:
+        return self._get("electrical/battery/current-a")
+
+    @property
+    def v_rc_v(self) -> float:
+        return self._get("electrical/battery/v-rc-v")
+
+    @property
+    def energy_drawn_j(self) -> float:
+        return self._get("electrical/battery/energy-used-j")
+
+    @property
+    def charge_drawn_c(self) -> float:
+        return self._get("electrical/battery/charge-used-c")
+
+    @property
+    def empty(self) -> bool:
+        return self.soc <= 0.0
+
+    def prime(self, current_a: float) -> None:
+        """Set the RC pair as if the pack had carried ``current_a`` long enough to settle."""
+        self._set("electrical/battery/v-rc-v", max(0.0, current_a) * self.params.r1_pack_ohm)
+
+    def terminal_v(self) -> float:
+        """Loaded pack voltage at the last frame's current."""
+        return self._get("electrical/battery/voltage-v")
 
 
 class PropertyError(KeyError):
@@ -259,6 +309,12 @@ class JSBSimWing:
         "ic/lat-geod-rad", "ic/long-gc-rad", "ic/h-sl-ft", "ic/terrain-elevation-ft",
         "ic/phi-rad", "ic/theta-rad", "ic/psi-true-rad", "ic/u-fps", "ic/v-fps", "ic/w-fps",
         "ic/p-rad_sec", "ic/q-rad_sec", "ic/r-rad_sec", "ic/vw-mag-fps",
+        "electrical/battery/series", "electrical/battery/parallel", "electrical/battery/cell-capacity-ah",
+        "electrical/battery/cell-r0-ohm", "electrical/battery/cell-r1-ohm", "electrical/battery/cell-c1-f",
+        "electrical/battery/cell-max-current-a", "electrical/battery/cell-min-v", "electrical/battery/drain",
+        "electrical/battery/soc", "electrical/battery/v-rc-v", "electrical/battery/energy-used-j",
+        "electrical/battery/charge-used-c", "electrical/esc/limit", "electrical/esc/brake",
+        "electrical/avionics/power-w", "contact/strike",
     )
     _READS = (
         "position/lat-geod-rad", "position/long-gc-rad", "position/h-sl-ft",
@@ -274,6 +330,9 @@ class JSBSimWing:
         "atmosphere/rho-slugs_ft3", "fcs/elevon-max-rad", "velocities/u-fps", "velocities/v-fps",
         "velocities/w-fps", "inertia/ixx-slugs_ft2", "inertia/iyy-slugs_ft2", "inertia/izz-slugs_ft2",
         "inertia/ixz-slugs_ft2", "metrics/Sw-sqft", "metrics/bw-ft", "metrics/cbarw-ft",
+        "electrical/battery/voltage-v", "electrical/battery/current-a", "electrical/esc/duty",
+        "electrical/motor/volts", "electrical/motor/max-volts", "electrical/motor/kv-rpm-per-v",
+        "electrical/motor/coil-resistance-ohm",
     )
 
     def __init__(self, params: WingParams, init: WingInit, seed: int,
@@ -285,7 +344,7 @@ class JSBSimWing:
         self.turbulence = turbulence
         self.aircraft_dir = Path(aircraft_dir) if aircraft_dir is not None else DEFAULT_AIRCRAFT_DIR
         self._enu = _Enu(params.origin)
-        self._max_volts = _engine_max_volts(self.aircraft_dir, params.model)
+        engine = _engine_constants(self.aircraft_dir, params.model)
 
         with _quiet_stdout():
             fdm = jsbsim.FGFDMExec(str(self.aircraft_dir), None)
@@ -303,20 +362,34 @@ class JSBSimWing:
         if missing:
             raise PropertyError(f"model {params.model!r} lacks JSBSim properties: {missing}")
         self._n = {name: pm.get_node(name) for name in self._WRITES + self._READS}
+        # The ESC's copy of the motor constants must be the engine file's (the XML cannot share them).
+        wrong = {k: (self._get(k), v) for k, v in engine.items() if abs(self._get(k) - v) > 1e-9 * abs(v)}
+        if wrong:
+            raise ValueError(f"power system constants differ from the engine file (system, engine): {wrong}")
         self._n_contacts = 0
         while pm.hasNode(f"contact/unit[{self._n_contacts}]/WOW"):
             self._n_contacts += 1
         self._wow = [pm.get_node(f"contact/unit[{i}]/WOW").get_double_value
                      for i in range(self._n_contacts)]
         g = lambda name: self._n[name].get_double_value  # noqa: E731 - bound getters, fastest access
-        self._g_thr_set = self._n["fcs/throttle-cmd-norm"].set_double_value
+        self._set_thr = self._n["fcs/throttle-cmd-norm"].set_double_value
         self._set_el = self._n["fcs/elevon-left-cmd-norm"].set_double_value
         self._set_er = self._n["fcs/elevon-right-cmd-norm"].set_double_value
-        self._g_current = g("propulsion/engine/current-amperes")
         self._state_getters = tuple(g(name) for name in self._STATE_READS)
         self._sense_getters = self._state_getters[:13]
-        self._g_power = g("propulsion/engine/power-hp")
+        self._g_strike = g("contact/strike")
+        self._g_soc = g("electrical/battery/soc")
         self._run = fdm.run
+        bp = params.battery_params()
+        for name, value in (("series", bp.series), ("parallel", bp.parallel), ("cell-capacity-ah", bp.capacity_ah),
+                            ("cell-r0-ohm", bp.r0_ohm), ("cell-r1-ohm", bp.r1_ohm), ("cell-c1-f", bp.c1_f),
+                            ("cell-max-current-a", bp.max_current_per_cell_a), ("cell-min-v", bp.cutoff_v_per_cell)):
+            self._set(f"electrical/battery/{name}", value)
+        if list(bp.soc_table) != list(pack("3S1P").soc_table) or list(bp.ocv_table_v) != list(pack("3S1P").ocv_table_v):
+            raise ValueError("the JSBSim pack has the NCR18650B OCV table only (power.xml)")
+        self._set("electrical/avionics/power-w", params.avionics_power_w)
+        self._set("electrical/esc/brake", 1.0 if params.esc_brake else 0.0)
+        self.battery = PackView(self, bp)
         self._integrator_defaults = {k: self._n[k].get_double_value() for k in self._WRITES
                                      if k.startswith("simulation/integrator/")}
         self.elevon_max_rad = self._n["fcs/elevon-max-rad"].get_double_value()
@@ -337,7 +410,9 @@ class JSBSimWing:
     def reset(self, init: WingInit) -> None:
         """Put the aircraft at ``init`` (fresh battery at ``init.soc``, time 0)."""
         p = self.params
-        self.battery = Battery(p.battery_params(), soc=init.soc)
+        for name, value in (("soc", init.soc), ("energy-used-j", 0.0), ("charge-used-c", 0.0)):
+            self._set(f"electrical/battery/{name}", value)
+        self._set("electrical/esc/limit", 1.0)
         self.battery.prime(init.battery_current_a)
         extra_kg = self.battery.params.cells_mass_kg - pack("3S1P").cells_mass_kg
         self._set("inertia/pointmass-weight-lbs[0]", max(0.0, extra_kg) / KG_PER_LB)
@@ -367,10 +442,9 @@ class JSBSimWing:
                           math.pi / 2 - heading_enu, init.p_radps, init.q_radps, init.r_radps)
         self._tick = 0
         self._duty = 0.0
-        self._ground_strike = False
         self.set_controls(init.elevator, init.aileron, init.throttle)
         self.settle(int(round(init.settle_s / p.dt_s)))
-        self._ground_strike = False
+        self._set("contact/strike", 0.0)
 
     def _set_ic_body(self, va, alpha, beta, phi, theta, psi_ned, p, q, r) -> None:
         """IC from the air-relative velocity; ground velocity = air velocity + wind."""
@@ -424,27 +498,40 @@ class JSBSimWing:
 
     @contextlib.contextmanager
     def frozen(self):
-        """Airframe integrators off: servos, propeller and turbulence still advance."""
+        """Airframe integrators off and the pack held: servos, propeller and turbulence still advance."""
         for k in self._integrator_defaults:
             self._set(k, 0)
+        self._set("electrical/battery/drain", 0.0)
         try:
             yield
         finally:
             for k, v in self._integrator_defaults.items():
                 self._set(k, v)
+            self._set("electrical/battery/drain", 1.0)
 
     def settle(self, n_steps: int) -> None:
         """Run ``n_steps`` frozen (no battery drain, no time): servos and rpm reach the controls.
 
         JSBSim keeps rotating the Earth while the airframe integrators are off, so the IC is
         re-applied afterwards; run_ic keeps the servo positions and the propeller rpm.
+
+        The ESC brakes while it settles: a freewheeling propeller spinning faster than the duty
+        asks slows down only by its own drag (seconds), a braked one within the settle. Where the
+        motor drives (current >= 0) both ESCs have the same steady state; if the braked motor
+        ends up regenerating, a freewheeling ESC's steady state is the windmilling one, and the
+        settle goes on freewheeling.
         """
         if n_steps <= 0:
             return
-        self._apply_throttle()
         with self.frozen():
+            self._set("electrical/esc/brake", 1.0)
             for _ in range(n_steps):
                 self._run()
+            if not self.params.esc_brake:
+                self._set("electrical/esc/brake", 0.0)
+                if self._get("propulsion/engine/current-amperes") < 0.0:
+                    for _ in range(n_steps):
+                        self._run()
         self._run_ic()
 
     def set_flight_condition(self, airspeed_mps: float, alpha_rad: float, beta_rad: float,
@@ -467,19 +554,15 @@ class JSBSimWing:
         self._set_er(-1.0 if right < -1.0 else 1.0 if right > 1.0 else right)
 
     def set_throttle(self, throttle: float) -> None:
-        """ESC duty 0..1 (the motor sees duty x pack voltage)."""
-        self._duty = min(1.0, max(0.0, throttle))
+        """ESC duty command 0..1 (the motor sees duty x pack voltage, less the ESC's soft limit)."""
+        d = 0.0 if throttle < 0.0 else 1.0 if throttle > 1.0 else throttle
+        self._duty = d
+        self._set_thr(d)
 
     def set_controls(self, elevator: float, aileron: float, throttle: float) -> None:
         """Elevator (> 0 pitch up), aileron (> 0 roll right), throttle 0..1, mixed to elevons."""
         self.set_elevons(elevator - aileron, elevator + aileron)
         self.set_throttle(throttle)
-
-    def _apply_throttle(self) -> float:
-        duty = 0.0 if self.battery.cut_off else self._duty
-        thr = duty * self.battery.v_term / self._max_volts
-        self._g_thr_set(thr)
-        return thr
 
     # ------------------------------------------------------------------ stepping
     @property
@@ -491,31 +574,24 @@ class JSBSimWing:
         return self.params.dt_s
 
     def step(self, n_steps: int = 1) -> None:
-        """Advance ``n_steps`` FDM steps, draining the battery."""
-        dt = self.params.dt_s
-        eta = self.params.esc_efficiency
-        p_av = self.params.avionics_power_w
-        bat = self.battery
-        vmax = self._max_volts
-        wow = self._wow
-        run, g_current, g_power, bat_step = self._run, self._g_current, self._g_power, bat.step
-        for _ in range(n_steps):
-            thr = self._apply_throttle()
-            if self._fresh:
-                self._first_step()
-            else:
-                run()
-            # JSBSim reports |torque|-based current, also when the propeller windmills:
-            # no shaft power drawn means no battery current for the motor.
-            i_m = g_current() if g_power() > 0.0 else 0.0
-            v = bat.v_term
-            bat_step((thr * vmax * i_m / eta + p_av) / (v if v > 1e-3 else 1e-3), dt)
+        """Advance ``n_steps`` FDM steps (the pack drains inside JSBSim)."""
+        if n_steps <= 0:
+            return
+        if self._fresh:
+            self._first_step()
+            n_steps -= 1
             self._tick += 1
-            if not self._ground_strike:
-                for w in wow:
-                    if w() > 0.5:
-                        self._ground_strike = True
-                        break
+        run = self._run
+        for _ in range(n_steps):
+            run()
+        self._tick += n_steps
+
+    def ground_strike(self) -> bool:
+        """A contact point has touched the ground since the last reset (latched inside JSBSim)."""
+        return self._g_strike() > 0.5
+
+    def battery_empty(self) -> bool:
+        return self._g_soc() <= 0.0
 
     def _first_step(self) -> None:
         key = "simulation/integrator/rate/translational"
@@ -562,6 +638,9 @@ class JSBSimWing:
         "aero/alpha-rad", "aero/beta-rad", "fcs/elevon-left-pos-rad", "fcs/elevon-right-pos-rad",
         "propulsion/engine/propeller-rpm", "propulsion/engine/thrust-lbs",
         "propulsion/engine/power-hp", "propulsion/engine/current-amperes",
+        "electrical/motor/volts", "electrical/esc/duty", "electrical/esc/limit",
+        "electrical/battery/current-a", "electrical/battery/voltage-v", "electrical/battery/soc",
+        "electrical/battery/charge-used-c", "electrical/battery/energy-used-j", "contact/strike",
     )
 
     def sense(self) -> tuple[float, ...]:
@@ -584,12 +663,11 @@ class JSBSimWing:
     def state(self) -> WingState:
         """The current state in SI / ENU (about 10 us: call it at the rate you need it)."""
         (lat, lon, h, vn, ve, vd, psi, vt, phi, theta, p, q, r, alpha, beta, el, er, rpm, thrust,
-         hp, amps) = [f() for f in self._state_getters]
+         hp, amps, v_m, duty, limit, i_b, v_b, soc, q_b, e_b, strike) = [f() for f in self._state_getters]
         e, n, u = self._enu.from_geodetic(lat, lon, h * FT)
         vn, ve, vd = vn * FT, ve * FT, vd * FT
         yaw = math.pi / 2 - psi
         yaw = math.atan2(math.sin(yaw), math.cos(yaw))
-        bat = self.battery
         contact = any(w() > 0.5 for w in self._wow)
         return WingState(
             time_s=self.time_s, east_m=e, north_m=n, up_m=u,
@@ -597,12 +675,11 @@ class JSBSimWing:
             airspeed_mps=vt * FT, groundspeed_mps=math.hypot(ve, vn),
             course_rad=math.atan2(vn, ve), roll_rad=phi, pitch_rad=theta, yaw_rad=yaw,
             p_radps=p, q_radps=q, r_radps=r, alpha_rad=alpha, beta_rad=beta,
-            elevon_left_rad=el, elevon_right_rad=er, throttle=self._duty, rpm=rpm,
-            thrust_n=thrust * LBF, shaft_power_w=hp * 745.69987,
-            motor_current_a=amps if hp > 0.0 else 0.0, current_a=bat.current_a,
-            voltage_v=bat.v_term, soc=bat.soc, charge_drawn_c=bat.charge_drawn_c,
-            energy_drawn_j=bat.energy_drawn_j, cut_off=bat.cut_off,
-            ground_contact=contact, ground_strike=self._ground_strike or contact,
+            elevon_left_rad=el, elevon_right_rad=er, throttle=self._duty, duty=duty, esc_limit=limit,
+            rpm=rpm, thrust_n=thrust * LBF, shaft_power_w=hp * 745.69987, motor_voltage_v=v_m,
+            motor_current_a=amps, current_a=i_b, voltage_v=v_b, soc=soc, charge_drawn_c=q_b,
+            energy_drawn_j=e_b, battery_empty=soc <= 0.0,
+            ground_contact=contact, ground_strike=strike > 0.5 or contact,
         )
 
 
@@ -616,4 +693,4 @@ def pitch_for_flight_path(alpha: float, beta: float, phi: float, gamma: float) -
 
 
 __all__ = ["GeodeticOrigin", "Turbulence", "WingParams", "WingInit", "WingState", "BodyAccel",
-           "JSBSimWing", "PropertyError", "DEFAULT_AIRCRAFT_DIR", "DEFAULT_MODEL", "pitch_for_flight_path"]
+           "JSBSimWing", "PackView", "PropertyError", "DEFAULT_AIRCRAFT_DIR", "DEFAULT_MODEL", "pitch_for_flight_path"]

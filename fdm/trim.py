@@ -145,10 +145,11 @@ def _point(wing: JSBSimWing, v, gamma, phi, alpha, beta, de, da, thr, psidot, re
     evaluate(wing, v, gamma, phi, alpha, beta, de, da, thr, psidot, settle_steps=4 * SETTLE_STEPS)
     s = wing.state()
     drag, lift = wing.aero_drag_lift_n()
-    v_batt = wing.battery.terminal_v()
-    duty_v = thr * v_batt  # motor terminal voltage
-    motor_power = duty_v * s.motor_current_a
-    power = motor_power / wing.params.esc_efficiency + wing.params.avionics_power_w
+    # The pack and the ESC are in the model: its current already holds the ESC's efficiency
+    # at this duty and the avionics load.
+    v_batt = s.voltage_v
+    motor_power = s.motor_voltage_v * s.motor_current_a
+    power = s.current_a * v_batt
     f = float
     return TrimPoint(
         airspeed_mps=f(v), flight_path_rad=f(gamma), bank_rad=f(phi), alpha_rad=f(alpha),

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
+from fdm.battery import esc_efficiency
 from fdm.jsbsim_wing import JSBSimWing, WingInit, WingParams
 from fdm.linmodel import modes, state_matrix
 from fdm.trim import trim_level, wing_init
@@ -67,7 +68,7 @@ def test_power_is_what_the_drag_implies(cruise):
     i_m = q_shaft * KV_RAD + I0
     eta_m = q_shaft * omega / (i_m * (i_m * RM + omega / KV_RAD))
     p = WingParams()
-    implied = cruise.drag_n * 11.0 / (eta_p * eta_m * p.esc_efficiency) + p.avionics_power_w
+    implied = cruise.drag_n * 11.0 / (eta_p * eta_m * esc_efficiency(cruise.throttle)) + p.avionics_power_w
     assert cruise.power_w == pytest.approx(implied, rel=0.02)
     assert 22.0 <= cruise.power_w <= 50.0
 

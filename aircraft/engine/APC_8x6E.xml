@@ -4,8 +4,12 @@
   C_THRUST / C_POWER versus advance ratio J = V/(n D): UIUC propeller database,
   APC 8x6E, runs at 5000-6700 rpm pooled (as tabulated in
   shared/reference/flying-wing-data.md). UIUC, not APC's own PER3 data: APC overstates
-  static CT by about 25 %. Beyond J = 0.95 the table is extended linearly to the
-  windmilling side so the propeller keeps a defined (negative) thrust in a dive.
+  static CT by about 25 %. Beyond J = 0.95 (the last UIUC point, already just past zero
+  thrust) the table continues with the slopes of its last measured segment (J 0.90-0.95:
+  dCT/dJ -0.20, dCP/dJ -0.15): an extrapolation, not data. It is what the windmilling
+  propeller flies on: CP = 0 near J = 1.06, and a freewheeling propeller (the ESC does not
+  brake, power.xml) settles a little beyond it, where the air's torque balances the motor's
+  friction, with CT about -0.03 (windmill drag about 0.1 N at 11 m/s; docs/power.md).
   Inertia: 4.8e-5 kg m^2 (estimate for the 13.9 g blade about its axis).
 -->
 <propeller name="APC 8x6E">

@@ -91,6 +91,9 @@
     </engine>
   </propulsion>
 
+  <!-- Pack, ESC, avionics load and the latched ground-strike flag (docs/power.md). -->
+  <system file="power"/>
+
   <flight_control name="wing15 elevon servos">
     <!-- Inputs written by fdm/jsbsim_wing.py: fcs/elevon-left-cmd-norm and
          fcs/elevon-right-cmd-norm in -1..1 (positive = trailing edge up).
