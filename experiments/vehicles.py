@@ -158,40 +158,51 @@ class SixDofVehicles:
                                        a["airspeed_mps"], a["heading_e"], a["heading_n"], a["bank_rad"])
         self._extra["alt_sp_m"][:] = [a.alt_m for a in cfg.aircraft]
         self._extra["airspeed_sp_mps"][:] = [a.airspeed_mps for a in cfg.aircraft]
-        self._read_all()
+        self._per_aircraft = list(zip(self.autopilots, self.wings, [nz.next for nz in self.noise], self.bias))
+        self._read_all([w.sense() for w in self.wings])
 
-    def _read_all(self) -> None:
+    def _read_all(self, states: list[tuple[float, ...]]) -> None:
         """The autopilot's view of every aircraft (plain tuples), and the fleet arrays from it."""
-        self._states = states = [w.sense() for w in self.wings]
-        cols = list(zip(*states))
+        self._states = states
+        cols = np.array(states).T  # one conversion, then row views: cheaper than per-column lists
         a = self._arr
         a["east_m"][:], a["north_m"][:], a["up_m"][:] = cols[0], cols[1], cols[2]
         a["vel_e_mps"][:], a["vel_n_mps"][:], a["airspeed_mps"][:] = cols[3], cols[4], cols[5]
-        yaw = np.array(cols[8])
-        a["heading_e"][:], a["heading_n"][:] = np.cos(yaw), np.sin(yaw)
+        np.cos(cols[8], out=a["heading_e"])
+        np.sin(cols[8], out=a["heading_n"])
         a["bank_rad"][:] = cols[6]
         self._extras_tick = -1
 
+    _EXTRA_COLS = ("pitch_rad", "yaw_rad", "alpha_rad", "elevon_left_rad", "elevon_right_rad", "throttle", "rpm",
+                   "current_a", "voltage_v", "soc", "energy_used_j")
+
     def _read_extras(self) -> None:
-        """Full states (battery, servos, contacts) for the logs and the failure checks."""
+        """The logged extras (servos, propeller, battery) and the failure checks, at the log rate.
+
+        A ground strike is latched inside JSBSim at every FDM step (contact/strike), so checking it
+        here misses none; the time reported is the check's.
+        """
         if self._extras_tick == self._tick:
             return
         self._extras_tick = self._tick
+        rows = [w.log_values() for w in self.wings]
+        cols = np.array([r[:11] for r in rows]).T
         x = self._extra
-        for i, w in enumerate(self.wings):
-            s = w.state()
-            x["pitch_rad"][i], x["yaw_rad"][i], x["alpha_rad"][i] = s.pitch_rad, s.yaw_rad, s.alpha_rad
-            x["elevon_left_rad"][i], x["elevon_right_rad"][i] = s.elevon_left_rad, s.elevon_right_rad
-            x["throttle"][i], x["rpm"][i], x["current_a"][i] = s.throttle, s.rpm, s.current_a
-            x["voltage_v"][i], x["soc"][i], x["energy_used_j"][i] = s.voltage_v, s.soc, s.energy_drawn_j
-            if self._failure is None:
+        for name, col in zip(self._EXTRA_COLS, cols):
+            x[name][:] = col
+        if self._failure is None:
+            t = self._tick * self.dt_s
+            for i, (r, s) in enumerate(zip(rows, self._states)):
                 ac = self.cfg.aircraft[i].id
-                if s.ground_strike:
-                    self._failure = f"ground strike: aircraft {ac} at t={s.time_s:.2f} s"
-                elif s.battery_empty:
-                    self._failure = f"battery empty: aircraft {ac} at t={s.time_s:.2f} s"
-                elif not all(math.isfinite(v) for v in (s.east_m, s.north_m, s.up_m, s.roll_rad, s.airspeed_mps)):
-                    self._failure = f"diverged: non-finite state of aircraft {ac} at t={s.time_s:.2f} s"
+                if r[11]:
+                    self._failure = f"ground strike: aircraft {ac} at t={t:.2f} s"
+                elif r[9] <= 0.0:
+                    self._failure = f"battery empty: aircraft {ac} at t={t:.2f} s"
+                elif not all(math.isfinite(v) for v in (s[0], s[1], s[2], s[6], s[5])):
+                    self._failure = f"diverged: non-finite state of aircraft {ac} at t={t:.2f} s"
+                else:
+                    continue
+                break
 
     def state(self) -> FleetState:
         return self._fleet_state  # its arrays are refreshed in place at every tick
@@ -209,27 +220,26 @@ class SixDofVehicles:
         """One control tick: the autopilots act on the state read at its start, then the FDM runs
         its substeps (120 Hz under a 60 Hz autopilot by default)."""
         dt = self.dt_s
-        sd = self._sd
+        sd0, sd1, sd2, sd3, sd4, sd5, sd6, sd7 = self._sd
         n_sub = self.substeps
         banks, alts, speeds = np.asarray(bank_cmd).tolist(), np.asarray(alt_sp).tolist(), np.asarray(speed_sp).tolist()
-        for i, (s, ap, w) in enumerate(zip(self._states, self.autopilots, self.wings)):
-            e = self.noise[i].next()
-            bp, bq, br = self.bias[i]
+        states = []
+        for s, bank, alt, speed, (ap, w, noise, (bp, bq, br)) in zip(self._states, banks, alts, speeds,
+                                                                   self._per_aircraft):
+            e = noise()
             # s = (east, north, up, ve, vn, airspeed, roll, pitch, yaw, p, q, r, vu)
             elevator, aileron, throttle = ap.update(
-                dt, banks[i], alts[i], speeds[i],
-                s[6] + sd[0] * e[0], s[7] + sd[1] * e[1], s[9] + bp + sd[2] * e[2],
-                s[10] + bq + sd[3] * e[3], s[11] + br + sd[4] * e[4], s[2] + sd[5] * e[5], s[5] + sd[6] * e[6],
-                s[12] + sd[7] * e[7],  # climb rate (GPS/baro vertical velocity)
+                dt, bank, alt, speed,
+                s[6] + sd0 * e[0], s[7] + sd1 * e[1], s[9] + bp + sd2 * e[2],
+                s[10] + bq + sd3 * e[3], s[11] + br + sd4 * e[4], s[2] + sd5 * e[5], s[5] + sd6 * e[6],
+                s[12] + sd7 * e[7],  # climb rate (GPS/baro vertical velocity)
             )
             left, right = mix_elevons(elevator, aileron)
-            w.set_elevons(left, right)
-            w.set_throttle(throttle)
-            w.step(n_sub)
+            states.append(w.fly(left, right, throttle, n_sub))
         x = self._extra
         x["alt_sp_m"][:], x["airspeed_sp_mps"][:] = alts, speeds
         self._tick += 1
-        self._read_all()
+        self._read_all(states)
 
 
 def build_vehicles(cfg: Config):

@@ -40,6 +40,8 @@ G0 = 9.80665
 DEFAULT_AIRCRAFT_DIR = Path(__file__).resolve().parents[1] / "aircraft"
 DEFAULT_MODEL = "wing15"
 
+_HALF_PI, _TWO_PI = 0.5 * math.pi, 2.0 * math.pi
+
 # WGS84
 _A = 6378137.0
 _F = 1.0 / 298.257223563
@@ -331,6 +333,7 @@ class JSBSimWing:
         "velocities/w-fps", "inertia/ixx-slugs_ft2", "inertia/iyy-slugs_ft2", "inertia/izz-slugs_ft2",
         "inertia/ixz-slugs_ft2", "metrics/Sw-sqft", "metrics/bw-ft", "metrics/cbarw-ft",
         "electrical/battery/voltage-v", "electrical/battery/current-a", "electrical/esc/duty",
+        "attitude/psi-rad", "propulsion/engine/propeller-rpm",
         "electrical/motor/volts", "electrical/motor/max-volts", "electrical/motor/kv-rpm-per-v",
         "electrical/motor/coil-resistance-ohm",
     )
@@ -377,6 +380,7 @@ class JSBSimWing:
         self._set_er = self._n["fcs/elevon-right-cmd-norm"].set_double_value
         self._state_getters = tuple(g(name) for name in self._STATE_READS)
         self._sense_getters = self._state_getters[:13]
+        self._log_getters = tuple(g(name) for name in self._LOG_READS)
         self._g_strike = g("contact/strike")
         self._g_soc = g("electrical/battery/soc")
         self._run = fdm.run
@@ -643,6 +647,28 @@ class JSBSimWing:
         "electrical/battery/charge-used-c", "electrical/battery/energy-used-j", "contact/strike",
     )
 
+    _LOG_READS = (
+        "attitude/theta-rad", "attitude/psi-rad", "aero/alpha-rad", "fcs/elevon-left-pos-rad",
+        "fcs/elevon-right-pos-rad", "propulsion/engine/propeller-rpm", "electrical/battery/current-a",
+        "electrical/battery/voltage-v", "electrical/battery/soc", "electrical/battery/energy-used-j",
+        "contact/strike",
+    )
+
+    def log_values(self) -> tuple[float, ...]:
+        """What a run logs besides the autopilot's view, as a plain tuple (SI), cheaper than state():
+
+        (pitch_rad, yaw_rad, alpha_rad, elevon_left_rad, elevon_right_rad, throttle, rpm, current_a,
+        voltage_v, soc, energy_used_j, ground_strike)
+        """
+        g = self._log_getters
+        yaw = math.pi / 2 - g[1]()
+        if yaw > math.pi:
+            yaw -= 2 * math.pi
+        elif yaw <= -math.pi:
+            yaw += 2 * math.pi
+        return (g[0](), yaw, g[2](), g[3](), g[4](), self._duty, g[5](), g[6](), g[7](), g[8](), g[9](),
+                g[10]() > 0.5)
+
     def sense(self) -> tuple[float, ...]:
         """The flight state an autopilot loop needs, as a plain tuple (SI, ENU), cheaper than state():
 
@@ -652,13 +678,38 @@ class JSBSimWing:
         g = self._sense_getters
         lat, lon, h, vn, ve, vd, psi, vt, phi, theta, p, q, r = (
             g[0](), g[1](), g[2](), g[3](), g[4](), g[5](), g[6](), g[7](), g[8](), g[9](), g[10](), g[11](), g[12]())
-        e, n, u = self._enu.from_geodetic(lat, lon, h * FT)
-        yaw = math.pi / 2 - psi
+        # _Enu.from_geodetic, inlined: this runs once per aircraft per control tick
+        enu = self._enu
+        sl, cl = math.sin(lat), math.cos(lat)
+        nn = _A / math.sqrt(1.0 - _E2 * sl * sl)
+        h *= FT
+        dx = (nn + h) * cl * math.cos(lon) - enu.x0
+        dy = (nn + h) * cl * math.sin(lon) - enu.y0
+        dz = (nn * (1.0 - _E2) + h) * sl - enu.z0
+        (r00, r01, _), (r10, r11, r12), (r20, r21, r22) = enu.r
+        yaw = _HALF_PI - psi
         if yaw > math.pi:
-            yaw -= 2 * math.pi
+            yaw -= _TWO_PI
         elif yaw <= -math.pi:
-            yaw += 2 * math.pi
-        return (e, n, u, ve * FT, vn * FT, vt * FT, phi, theta, yaw, p, q, r, -vd * FT)
+            yaw += _TWO_PI
+        return (r00 * dx + r01 * dy, r10 * dx + r11 * dy + r12 * dz, r20 * dx + r21 * dy + r22 * dz,
+                ve * FT, vn * FT, vt * FT, phi, theta, yaw, p, q, r, -vd * FT)
+
+    def fly(self, elevon_left: float, elevon_right: float, throttle: float, n_steps: int) -> tuple[float, ...]:
+        """set_elevons, set_throttle, step(n_steps), sense() in one call: the control tick's hot path."""
+        self._set_el(-1.0 if elevon_left < -1.0 else 1.0 if elevon_left > 1.0 else elevon_left)
+        self._set_er(-1.0 if elevon_right < -1.0 else 1.0 if elevon_right > 1.0 else elevon_right)
+        d = 0.0 if throttle < 0.0 else 1.0 if throttle > 1.0 else throttle
+        self._duty = d
+        self._set_thr(d)
+        if self._fresh:
+            self.step(n_steps)
+        else:
+            run = self._run
+            for _ in range(n_steps):
+                run()
+            self._tick += n_steps
+        return self.sense()
 
     def state(self) -> WingState:
         """The current state in SI / ENU (about 10 us: call it at the rate you need it)."""
