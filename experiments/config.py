@@ -204,6 +204,8 @@ class JSBSimConfig(_Strict):
     fdm_rate_hz: PosFloat = 120.0
     control_rate_hz: PosFloat = 60.0
     initial_soc: Annotated[float, Field(gt=0.0, le=1.0)] = 1.0
+    # ESC at low duty: false freewheels the propeller (windmilling), true brakes it and regenerates
+    esc_brake: bool = False
 
     @model_validator(mode="after")
     def _rates(self):

@@ -121,7 +121,8 @@ class SixDofVehicles:
         self.fdm_dt_s = 1.0 / j.fdm_rate_hz
         self.substeps = int(round(j.fdm_rate_hz / j.control_rate_hz))  # FDM steps per control tick
         origin = (cfg.origin.lat_deg, cfg.origin.lon_deg, cfg.origin.alt_m)
-        params = WingParams(model=j.aircraft, pack=j.pack, dt_s=self.fdm_dt_s, origin=GeodeticOrigin(*origin))
+        params = WingParams(model=j.aircraft, pack=j.pack, dt_s=self.fdm_dt_s, origin=GeodeticOrigin(*origin),
+                            esc_brake=j.esc_brake)
         we, wn = cfg.wind.en_mps
         t = cfg.wind.turbulence
         turb = None if t is None else Turbulence(t.windspeed_20ft_mps, t.severity_index, t.form)

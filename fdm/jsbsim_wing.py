@@ -76,6 +76,7 @@ class WingParams:
     dt_s: float = 1.0 / 120.0
     avionics_power_w: float = 3.0  # autopilot, XBee Pro, GPS, receiver, servos holding (estimate)
     esc_brake: bool = False  # False: the propeller freewheels at low duty; True: the ESC brakes (and regenerates)
+    esc_max_current_a: float = 18.0  # KISS 18A rating: the pack current limit is the lower of it and the cells'
     origin: GeodeticOrigin = field(default_factory=GeodeticOrigin)
 
     def battery_params(self) -> BatteryParams:
@@ -311,9 +312,9 @@ class JSBSimWing:
         "ic/lat-geod-rad", "ic/long-gc-rad", "ic/h-sl-ft", "ic/terrain-elevation-ft",
         "ic/phi-rad", "ic/theta-rad", "ic/psi-true-rad", "ic/u-fps", "ic/v-fps", "ic/w-fps",
         "ic/p-rad_sec", "ic/q-rad_sec", "ic/r-rad_sec", "ic/vw-mag-fps",
-        "electrical/battery/series", "electrical/battery/parallel", "electrical/battery/cell-capacity-ah",
-        "electrical/battery/cell-r0-ohm", "electrical/battery/cell-r1-ohm", "electrical/battery/cell-c1-f",
-        "electrical/battery/cell-max-current-a", "electrical/battery/cell-min-v", "electrical/battery/drain",
+        "electrical/battery/series", "electrical/battery/capacity-c", "electrical/battery/r0-ohm",
+        "electrical/battery/r1-ohm", "electrical/battery/tau-s", "electrical/battery/max-current-a",
+        "electrical/battery/min-v", "electrical/battery/drain",
         "electrical/battery/soc", "electrical/battery/v-rc-v", "electrical/battery/energy-used-j",
         "electrical/battery/charge-used-c", "electrical/esc/limit", "electrical/esc/brake",
         "electrical/avionics/power-w", "contact/strike",
@@ -385,9 +386,10 @@ class JSBSimWing:
         self._g_soc = g("electrical/battery/soc")
         self._run = fdm.run
         bp = params.battery_params()
-        for name, value in (("series", bp.series), ("parallel", bp.parallel), ("cell-capacity-ah", bp.capacity_ah),
-                            ("cell-r0-ohm", bp.r0_ohm), ("cell-r1-ohm", bp.r1_ohm), ("cell-c1-f", bp.c1_f),
-                            ("cell-max-current-a", bp.max_current_per_cell_a), ("cell-min-v", bp.cutoff_v_per_cell)):
+        for name, value in (("series", bp.series), ("capacity-c", bp.capacity_pack_c), ("r0-ohm", bp.r0_pack_ohm),
+                            ("r1-ohm", bp.r1_pack_ohm), ("tau-s", bp.r1_pack_ohm * bp.c1_pack_f),
+                            ("max-current-a", min(bp.max_current_per_cell_a * bp.parallel, params.esc_max_current_a)),
+                            ("min-v", bp.cutoff_v)):
             self._set(f"electrical/battery/{name}", value)
         if list(bp.soc_table) != list(pack("3S1P").soc_table) or list(bp.ocv_table_v) != list(pack("3S1P").ocv_table_v):
             raise ValueError("the JSBSim pack has the NCR18650B OCV table only (power.xml)")

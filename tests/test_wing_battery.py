@@ -150,7 +150,7 @@ _STANDALONE = textwrap.dedent("""
     out["rpm"] = fdm["propulsion/engine/propeller-rpm"]
     out["motor_off"] = run(0.0, 600)
     out["after_off"] = read()
-    out["capacity_c"] = 3600.0 * fdm["electrical/battery/cell-capacity-ah"] * fdm["electrical/battery/parallel"]
+    out["capacity_c"] = fdm["electrical/battery/capacity-c"]
     print(json.dumps(out))
 """)
 
@@ -385,3 +385,15 @@ def test_only_a_braking_esc_regenerates(cruise, brake):
     else:
         assert min(s.current_a for s in low) > 0.0 and min(s.motor_current_a for s in low) > -1e-9
     assert low[-1].rpm == pytest.approx(1100.0 * (low[-1].motor_voltage_v - low[-1].motor_current_a * 0.16), rel=0.02)
+
+
+@pytest.mark.parametrize("brake", [False, True])
+def test_esc_brake_config_reaches_the_model(brake):
+    from experiments.config import load_config
+    from experiments.vehicles import SixDofVehicles
+
+    cfg = load_config(Path(__file__).resolve().parents[1] / "experiments" / "configs" / "imav2017.yaml",
+                      ["model=jsbsim", f"jsbsim.esc_brake={str(brake).lower()}"])
+    v = SixDofVehicles(cfg)
+    assert [w.params.esc_brake for w in v.wings] == [brake] * len(cfg.aircraft)
+    assert all(w._get("electrical/esc/brake") == float(brake) for w in v.wings)

@@ -18,8 +18,8 @@
     electrical/battery/drain         1 integrates the pack, 0 holds it (trim, settling)
     electrical/esc/brake             0 freewheel (default), 1 braking ESC (regenerates)
     electrical/avionics/power-w      avionics load drawn from the pack
-    electrical/battery/*, cell-*     pack state and parameters (3S1P defaults; the adapter
-                                     rewrites them for another pack or start)
+    electrical/battery/*             pack state and pack-level parameters (3S1P defaults; the
+                                     adapter rewrites them for another pack or start)
   Outputs: electrical/battery/{soc, voltage-v, current-a, energy-used-j, charge-used-c, emf-v,
     v-free-v}, electrical/esc/{duty, efficiency, limit}, electrical/motor/{volts, back-emf-v},
     fcs/throttle-pos-norm, contact/strike. The channel is kept to few components: it runs at
@@ -27,19 +27,21 @@
 -->
 <system name="wing15 power: NCR18650B pack, KISS 18A ESC, avionics">
 
-  <!-- Pack: series x parallel NCR18650B cells (per-cell values, aircraft/README.md). -->
+  <!-- Pack (pack-level values; these defaults are the 3S1P pack of NCR18650B cells, per cell
+       3.2 Ah, R0 40 mOhm, R1 15 mOhm, C1 300 F: aircraft/README.md). The adapter writes them
+       from fdm/battery.py BatteryParams for another pack; they are inputs, not derived here,
+       because this channel runs at every frame. -->
   <property value="3"> electrical/battery/series </property>
-  <property value="1"> electrical/battery/parallel </property>
-  <property value="3.2"> electrical/battery/cell-capacity-ah </property>
-  <property value="0.040"> electrical/battery/cell-r0-ohm </property>
-  <property value="0.015"> electrical/battery/cell-r1-ohm </property>
-  <property value="300"> electrical/battery/cell-c1-f </property>
-  <!-- Soft limits: the cell's current rating (datasheet maximum continuous discharge 2C =
-       6.7 A), the ESC's (KISS 18A), and the loaded cell voltage below which the ESC reduces
-       its duty (the former hard cut-off voltage). -->
-  <property value="6.7"> electrical/battery/cell-max-current-a </property>
-  <property value="18.0"> electrical/esc/max-current-a </property>
-  <property value="3.0"> electrical/battery/cell-min-v </property>
+  <property value="11520"> electrical/battery/capacity-c </property>
+  <property value="0.12"> electrical/battery/r0-ohm </property>
+  <property value="0.045"> electrical/battery/r1-ohm </property>
+  <!-- tau = R1 C1 of a cell (the series/parallel scaling cancels) -->
+  <property value="4.5"> electrical/battery/tau-s </property>
+  <!-- Soft limits: the pack current (the lower of the cells' rating, datasheet maximum
+       continuous discharge 2C = 6.7 A a cell, and the ESC's, KISS 18A) and the loaded voltage
+       below which the ESC reduces its duty (3.0 V a cell, the former hard cut-off). -->
+  <property value="6.7"> electrical/battery/max-current-a </property>
+  <property value="9.0"> electrical/battery/min-v </property>
   <!-- Integral gain of the limiter: 1/s per unit of relative violation. -->
   <property value="5.0"> electrical/esc/limit-gain </property>
   <!-- Motor constants the ESC's circuit needs: those of the engine file (the adapter checks). -->
@@ -145,7 +147,7 @@
       <function>
         <product> <value> 0.5 </value>
           <sum> <property> electrical/battery/emf-v </property>
-            <pow> <max> <value> 0 </value> <difference> <pow> <property> electrical/battery/emf-v </property> <value> 2 </value> </pow> <product> <value> 4 </value> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/avionics/power-w </property> </product> </difference> </max> <value> 0.5 </value> </pow>
+            <pow> <max> <value> 0 </value> <difference> <pow> <property> electrical/battery/emf-v </property> <value> 2 </value> </pow> <product> <value> 4 </value> <property> electrical/battery/r0-ohm </property> <property> electrical/avionics/power-w </property> </product> </difference> </max> <value> 0.5 </value> </pow>
           </sum>
         </product>
       </function>
@@ -155,23 +157,23 @@
         <ifthen>
           <ge> <product> <property> electrical/esc/duty </property> <property> electrical/battery/v-free-v </property> </product> <property> electrical/motor/back-emf-v </property> </ge>
           <quotient>
-            <sum> <property> electrical/battery/emf-v </property> <quotient> <product> <quotient> <value> 1 </value> <property> electrical/esc/efficiency </property> </quotient> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/esc/duty </property> <property> electrical/motor/back-emf-v </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient>
+            <sum> <property> electrical/battery/emf-v </property> <quotient> <product> <quotient> <value> 1 </value> <property> electrical/esc/efficiency </property> </quotient> <property> electrical/battery/r0-ohm </property> <property> electrical/esc/duty </property> <property> electrical/motor/back-emf-v </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient>
               <pow> <max> <value> 0 </value> <difference>
-                <pow> <sum> <property> electrical/battery/emf-v </property> <quotient> <product> <quotient> <value> 1 </value> <property> electrical/esc/efficiency </property> </quotient> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/esc/duty </property> <property> electrical/motor/back-emf-v </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> <value> 2 </value> </pow>
-                <product> <value> 4 </value> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/avionics/power-w </property> <sum> <value> 1 </value> <quotient> <product> <quotient> <value> 1 </value> <property> electrical/esc/efficiency </property> </quotient> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/esc/duty </property> <property> electrical/esc/duty </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> </product>
+                <pow> <sum> <property> electrical/battery/emf-v </property> <quotient> <product> <quotient> <value> 1 </value> <property> electrical/esc/efficiency </property> </quotient> <property> electrical/battery/r0-ohm </property> <property> electrical/esc/duty </property> <property> electrical/motor/back-emf-v </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> <value> 2 </value> </pow>
+                <product> <value> 4 </value> <property> electrical/battery/r0-ohm </property> <property> electrical/avionics/power-w </property> <sum> <value> 1 </value> <quotient> <product> <quotient> <value> 1 </value> <property> electrical/esc/efficiency </property> </quotient> <property> electrical/battery/r0-ohm </property> <property> electrical/esc/duty </property> <property> electrical/esc/duty </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> </product>
               </difference> </max> <value> 0.5 </value> </pow>
             </sum>
-            <product> <value> 2 </value> <sum> <value> 1 </value> <quotient> <product> <quotient> <value> 1 </value> <property> electrical/esc/efficiency </property> </quotient> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/esc/duty </property> <property> electrical/esc/duty </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> </product>
+            <product> <value> 2 </value> <sum> <value> 1 </value> <quotient> <product> <quotient> <value> 1 </value> <property> electrical/esc/efficiency </property> </quotient> <property> electrical/battery/r0-ohm </property> <property> electrical/esc/duty </property> <property> electrical/esc/duty </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> </product>
           </quotient>
           <ifthen> <gt> <property> electrical/esc/brake </property> <value> 0.5 </value> </gt>
             <quotient>
-              <sum> <property> electrical/battery/emf-v </property> <quotient> <product> <property> electrical/esc/efficiency </property> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/esc/duty </property> <property> electrical/motor/back-emf-v </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient>
+              <sum> <property> electrical/battery/emf-v </property> <quotient> <product> <property> electrical/esc/efficiency </property> <property> electrical/battery/r0-ohm </property> <property> electrical/esc/duty </property> <property> electrical/motor/back-emf-v </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient>
                 <pow> <max> <value> 0 </value> <difference>
-                  <pow> <sum> <property> electrical/battery/emf-v </property> <quotient> <product> <property> electrical/esc/efficiency </property> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/esc/duty </property> <property> electrical/motor/back-emf-v </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> <value> 2 </value> </pow>
-                  <product> <value> 4 </value> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/avionics/power-w </property> <sum> <value> 1 </value> <quotient> <product> <property> electrical/esc/efficiency </property> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/esc/duty </property> <property> electrical/esc/duty </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> </product>
+                  <pow> <sum> <property> electrical/battery/emf-v </property> <quotient> <product> <property> electrical/esc/efficiency </property> <property> electrical/battery/r0-ohm </property> <property> electrical/esc/duty </property> <property> electrical/motor/back-emf-v </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> <value> 2 </value> </pow>
+                  <product> <value> 4 </value> <property> electrical/battery/r0-ohm </property> <property> electrical/avionics/power-w </property> <sum> <value> 1 </value> <quotient> <product> <property> electrical/esc/efficiency </property> <property> electrical/battery/r0-ohm </property> <property> electrical/esc/duty </property> <property> electrical/esc/duty </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> </product>
                 </difference> </max> <value> 0.5 </value> </pow>
               </sum>
-              <product> <value> 2 </value> <sum> <value> 1 </value> <quotient> <product> <property> electrical/esc/efficiency </property> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> <property> electrical/esc/duty </property> <property> electrical/esc/duty </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> </product>
+              <product> <value> 2 </value> <sum> <value> 1 </value> <quotient> <product> <property> electrical/esc/efficiency </property> <property> electrical/battery/r0-ohm </property> <property> electrical/esc/duty </property> <property> electrical/esc/duty </property> </product> <property> electrical/motor/coil-resistance-ohm </property> </quotient> </sum> </product>
             </quotient>
             <property> electrical/battery/v-free-v </property>
           </ifthen>
@@ -180,7 +182,7 @@
     </fcs_function>
     <fcs_function name="electrical/battery/current-a">
       <function>
-        <quotient> <difference> <property> electrical/battery/emf-v </property> <property> electrical/battery/voltage-v </property> </difference> <quotient> <product> <property> electrical/battery/cell-r0-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> </quotient>
+        <quotient> <difference> <property> electrical/battery/emf-v </property> <property> electrical/battery/voltage-v </property> </difference> <property> electrical/battery/r0-ohm </property> </quotient>
       </function>
     </fcs_function>
 
@@ -226,7 +228,7 @@
         <max> <value> 0 </value> <min> <value> 1 </value>
           <difference> <property> electrical/battery/soc </property>
             <quotient> <product> <property> electrical/battery/dt-s </property> <property> electrical/battery/current-a </property> </product>
-              <product> <value> 3600 </value> <property> electrical/battery/cell-capacity-ah </property> <property> electrical/battery/parallel </property> </product> </quotient>
+              <property> electrical/battery/capacity-c </property> </quotient>
           </difference>
         </min> </max>
       </function>
@@ -236,16 +238,15 @@
       <function>
         <sum> <property> electrical/battery/v-rc-v </property>
           <product>
-            <difference> <product> <property> electrical/battery/current-a </property> <quotient> <product> <property> electrical/battery/cell-r1-ohm </property> <property> electrical/battery/series </property> </product> <property> electrical/battery/parallel </property> </quotient> </product> <property> electrical/battery/v-rc-v </property> </difference>
-            <difference> <value> 1 </value> <exp> <quotient> <product> <value> -1 </value> <property> electrical/battery/dt-s </property> </product>
-              <product> <property> electrical/battery/cell-r1-ohm </property> <property> electrical/battery/cell-c1-f </property> </product> </quotient> </exp> </difference>
+            <difference> <product> <property> electrical/battery/current-a </property> <property> electrical/battery/r1-ohm </property> </product> <property> electrical/battery/v-rc-v </property> </difference>
+            <difference> <value> 1 </value> <exp> <quotient> <product> <value> -1 </value> <property> electrical/battery/dt-s </property> </product> <property> electrical/battery/tau-s </property> </quotient> </exp> </difference>
           </product>
         </sum>
       </function>
     </fcs_function>
 
     <!-- Soft limit: an integral loop on the worse of two relative margins (the pack current
-         under the lower of the cells' and the ESC's rating, the loaded voltage over its floor)
+         under its limit, the loaded voltage over its floor)
          scales the commanded duty down from the next frame on, and lets it recover once both
          margins are positive. Nothing latches. Held with the pack (dt-s = 0). -->
     <fcs_function name="electrical/esc/limit">
@@ -254,11 +255,8 @@
           <sum> <property> electrical/esc/limit </property>
             <product> <property> electrical/battery/dt-s </property> <property> electrical/esc/limit-gain </property>
               <min>
-                <difference> <value> 1 </value> <quotient> <property> electrical/battery/current-a </property>
-                  <min> <product> <property> electrical/battery/cell-max-current-a </property> <property> electrical/battery/parallel </property> </product>
-                    <property> electrical/esc/max-current-a </property> </min> </quotient> </difference>
-                <difference> <quotient> <property> electrical/battery/voltage-v </property>
-                  <product> <property> electrical/battery/cell-min-v </property> <property> electrical/battery/series </property> </product> </quotient> <value> 1 </value> </difference>
+                <difference> <value> 1 </value> <quotient> <property> electrical/battery/current-a </property> <property> electrical/battery/max-current-a </property> </quotient> </difference>
+                <difference> <quotient> <property> electrical/battery/voltage-v </property> <property> electrical/battery/min-v </property> </quotient> <value> 1 </value> </difference>
               </min>
             </product>
           </sum>
