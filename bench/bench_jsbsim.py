@@ -39,9 +39,14 @@ def main() -> int:
     m = 12_000
     raw = _per_call_us(fdm.run, m)
     step = _per_call_us(lambda: w.step(1), m)
+    fly = _per_call_us(lambda: w.fly(0.1, 0.1, 0.5, 2), m // 2) / 2
+    sense = _per_call_us(w.sense, 20_000)
+    log = _per_call_us(w.log_values, 20_000)
     state = _per_call_us(w.state, 20_000)
-    print(f"JSBSim run() {raw:.2f} us; adapter step (battery, throttle, ground check) {step:.2f} us "
-          f"(x{step / raw:.2f}); state() {state:.2f} us (x{state / raw:.2f} of a run)")
+    print(f"JSBSim run() {raw:.2f} us (the pack and ESC run inside it); adapter step {step:.2f} us (x{step / raw:.2f}); "
+          f"fly (controls, 2 steps, sense) {fly:.2f} us per step (x{fly / raw:.2f})")
+    print(f"sense() {sense:.2f} us (x{sense / raw:.2f} of a run), log_values() {log:.2f} us (x{log / raw:.2f}), "
+          f"state() {state:.2f} us (x{state / raw:.2f})")
     return 0
 
 

@@ -2,13 +2,13 @@
 
 Closed loop = the JSBSim wings (pack, ESC and avionics inside the model), sensors, autopilot (60 Hz),
 GVF guidance (20 Hz), on-board formation nodes and radio, GPS, logging: the marginal cost of one more
-FDM step of one aircraft, from the difference of two runs of imav2017 (model: jsbsim) of different
-lengths (set-up, trim and gain design cancel). Bare = ``FGFDMExec.run()`` of the same wings, built
+FDM step of one aircraft, from the difference of a 20 s and a 60 s run of imav2017 (model: jsbsim)
+(set-up, trim and gain design cancel). Bare = ``FGFDMExec.run()`` of the same wings, built
 from the same config (same trim, same places), stepped as the loop steps them: round-robin over the
 fleet, ``fdm_rate_hz / control_rate_hz`` steps each per tick, nothing else. Also printed: one wing
-run alone in a tight loop (hot caches, the lower bound), and setup + loop of the whole imav2017
-150 s run. Blocks are interleaved and repeated; each figure is the best of its repeats, so a busy
-machine slows both sides of a ratio alike rather than one of them.
+run alone in a tight loop (hot caches), and setup + loop of the whole imav2017 150 s run (best of
+2). Each closed-loop figure is paired with bare figures taken just before and after it; the ratio
+printed is the median of 5 such pairs, so a busy machine slows both sides of a ratio alike.
 
     python bench/bench_sixdof.py
 """
@@ -52,25 +52,28 @@ def main() -> None:
     fdm_hz = cfg.jsbsim.fdm_rate_hz
     n_ac = len(cfg.aircraft)
     simulate(cfg.model_copy(update={"duration_s": 5.0}))  # warm-up: trim and gain design are cached
-    short, long_ = 30.0, 150.0
-    fleet, single, marginal, walls = [], [], [], []
-    for _ in range(3):
-        fleet.append(bare_fleet_us(cfg))
-        single.append(bare_single_us(cfg))
+    short, long_ = 20.0, 60.0
+    rows = []
+    for _ in range(5):
+        # each closed-loop figure is paired with bare figures taken just before and after it, so a
+        # change of the machine's load between blocks does not land on one side of the ratio only
+        before = bare_fleet_us(cfg, 3.0)
         w_short = simulate(cfg.model_copy(update={"duration_s": short})).wall_time_s
         w_long = simulate(cfg.model_copy(update={"duration_s": long_})).wall_time_s
-        marginal.append((w_long - w_short) / ((long_ - short) * fdm_hz * n_ac) * 1e6)
-        walls.append(w_long)
-    b_fleet, b_single, m = min(fleet), min(single), min(marginal)
-    print(f"bare JSBSim run(), fleet round-robin: {b_fleet:.2f} us per aircraft-step "
-          f"(repeats {', '.join(f'{x:.2f}' for x in fleet)})")
-    print(f"bare JSBSim run(), one wing alone:    {b_single:.2f} us per step")
-    print(f"closed loop, marginal:                {m:.2f} us per aircraft-step "
-          f"(repeats {', '.join(f'{x:.2f}' for x in marginal)})")
-    print(f"ratio closed loop / bare fleet run(): {m / b_fleet:.2f} (target <= 2)")
-    print(f"ratio closed loop / bare single run(): {m / b_single:.2f}")
-    print(f"imav2017 model=jsbsim, {n_ac} aircraft, {long_:.0f} s: setup + loop {min(walls):.2f} s wall "
-          f"({long_ / min(walls):.0f}x real time; target 1 s)")
+        after = bare_fleet_us(cfg, 3.0)
+        marginal = (w_long - w_short) / ((long_ - short) * fdm_hz * n_ac) * 1e6
+        bare = 0.5 * (before + after)
+        rows.append((marginal / bare, marginal, bare))
+    rows.sort()
+    ratio, marginal, bare = rows[len(rows) // 2]
+    single = bare_single_us(cfg)
+    full = min(simulate(cfg.model_copy(update={"duration_s": 150.0})).wall_time_s for _ in range(2))
+    print(f"bare JSBSim run(), fleet round-robin: {bare:.2f} us per aircraft-step (one wing alone: {single:.2f} us)")
+    print(f"closed loop, marginal:                {marginal:.2f} us per aircraft-step")
+    print(f"ratio closed loop / bare run():       {ratio:.2f} (target <= 2; median of 5 paired repeats, "
+          f"all: {', '.join(f'{r[0]:.2f}' for r in rows)})")
+    print(f"imav2017 model=jsbsim, {n_ac} aircraft, 150 s: setup + loop {full:.2f} s wall "
+          f"({150.0 / full:.0f}x real time; target 1 s)")
 
 
 if __name__ == "__main__":
