@@ -397,3 +397,18 @@ def test_esc_brake_config_reaches_the_model(brake):
     v = SixDofVehicles(cfg)
     assert [w.params.esc_brake for w in v.wings] == [brake] * len(cfg.aircraft)
     assert all(w._get("electrical/esc/brake") == float(brake) for w in v.wings)
+
+
+def test_ground_strike_is_latched_inside_jsbsim_until_reset():
+    # The runner looks at the strike at the log rate only: a touch between two looks must stay
+    # visible. Strike, fly on without looking, lift the airframe clear: still latched; reset clears it.
+    init = WingInit(up_m=3.0, alpha_rad=0.05, flight_path_rad=-0.35, throttle=0.0)
+    w = JSBSimWing(WingParams(), init, seed=0)
+    assert not w.ground_strike()
+    w.step(240)  # 2 s: the descent reaches the ground within the first second
+    w.set_flight_condition(11.0, 0.05, 0.0, 0.0, 0.05)  # airborne again, back at the start (3 m up)
+    s = w.state()
+    assert s.up_m > 2.5 and not s.ground_contact
+    assert w.ground_strike() and s.ground_strike
+    w.reset(WingInit())
+    assert not w.ground_strike()
