@@ -70,6 +70,7 @@ SIXDOF_VARS = {
     "voltage_v": ("V", "battery terminal voltage"),
     "soc": ("1", "battery state of charge"),
     "energy_used_j": ("J", "energy drawn from the battery"),
+    "esc_limit": ("1", "ESC soft current/voltage limit on the duty (1: not limiting)"),
     "alt_sp_m": ("m", "altitude setpoint"),
     "airspeed_sp_mps": ("m s-1", "airspeed setpoint"),
 }
@@ -175,7 +176,7 @@ class SixDofVehicles:
         self._extras_tick = -1
 
     _EXTRA_COLS = ("pitch_rad", "yaw_rad", "alpha_rad", "elevon_left_rad", "elevon_right_rad", "throttle", "rpm",
-                   "current_a", "voltage_v", "soc", "energy_used_j")
+                   "current_a", "voltage_v", "soc", "energy_used_j", "esc_limit")
 
     def _read_extras(self) -> None:
         """The logged extras (servos, propeller, battery) and the failure checks, at the log rate.
@@ -187,7 +188,7 @@ class SixDofVehicles:
             return
         self._extras_tick = self._tick
         rows = [w.log_values() for w in self.wings]
-        cols = np.array([r[:11] for r in rows]).T
+        cols = np.array([r[:12] for r in rows]).T
         x = self._extra
         for name, col in zip(self._EXTRA_COLS, cols):
             x[name][:] = col
@@ -195,7 +196,7 @@ class SixDofVehicles:
             t = self._tick * self.dt_s
             for i, (r, s) in enumerate(zip(rows, self._states)):
                 ac = self.cfg.aircraft[i].id
-                if r[11]:
+                if r[12]:
                     self._failure = f"ground strike: aircraft {ac} at t={t:.2f} s"
                 elif r[9] <= 0.0:
                     self._failure = f"battery empty: aircraft {ac} at t={t:.2f} s"

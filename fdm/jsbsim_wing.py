@@ -653,14 +653,14 @@ class JSBSimWing:
         "attitude/theta-rad", "attitude/psi-rad", "aero/alpha-rad", "fcs/elevon-left-pos-rad",
         "fcs/elevon-right-pos-rad", "propulsion/engine/propeller-rpm", "electrical/battery/current-a",
         "electrical/battery/voltage-v", "electrical/battery/soc", "electrical/battery/energy-used-j",
-        "contact/strike",
+        "electrical/esc/limit", "contact/strike",
     )
 
     def log_values(self) -> tuple[float, ...]:
         """What a run logs besides the autopilot's view, as a plain tuple (SI), cheaper than state():
 
         (pitch_rad, yaw_rad, alpha_rad, elevon_left_rad, elevon_right_rad, throttle, rpm, current_a,
-        voltage_v, soc, energy_used_j, ground_strike)
+        voltage_v, soc, energy_used_j, esc_limit, ground_strike)
         """
         g = self._log_getters
         yaw = math.pi / 2 - g[1]()
@@ -669,7 +669,7 @@ class JSBSimWing:
         elif yaw <= -math.pi:
             yaw += 2 * math.pi
         return (g[0](), yaw, g[2](), g[3](), g[4](), self._duty, g[5](), g[6](), g[7](), g[8](), g[9](),
-                g[10]() > 0.5)
+                g[10](), g[11]() > 0.5)
 
     def sense(self) -> tuple[float, ...]:
         """The flight state an autopilot loop needs, as a plain tuple (SI, ENU), cheaper than state():
