@@ -23,7 +23,7 @@
   Outputs: electrical/battery/{soc, voltage-v, current-a, energy-used-j, charge-used-c, emf-v,
     v-free-v}, electrical/esc/{duty, efficiency, limit}, electrical/motor/{volts, back-emf-v},
     fcs/throttle-pos-norm, contact/strike. The channel is kept to few components: it runs at
-    every frame and costs about as much per component as a few aerodynamic functions.
+    every frame and costs about 1.2-1.6 us of a 5.5 us run() (docs/power.md).
 -->
 <system name="wing15 power: NCR18650B pack, KISS 18A ESC, avionics">
 
