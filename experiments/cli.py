@@ -1,7 +1,8 @@
 """The ``dcfsim`` command line.
 
 Exit status: 0 run finished "ok"; 1 the run stopped early (its summary says why, its log is kept);
-2 bad input (one line on stderr naming the field, never a traceback).
+2 bad input (one line on stderr naming the field, never a traceback); 130 interrupted (Ctrl-C: a
+``run`` interrupted in its loop keeps its log so far and a summary with status "interrupted").
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ import sys
 import warnings
 from pathlib import Path
 
-EXIT_OK, EXIT_RUN_STOPPED, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_OK, EXIT_RUN_STOPPED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
 class _Parser(argparse.ArgumentParser):
@@ -103,7 +104,14 @@ def cmd_run(args) -> int:
         return EXIT_BAD_INPUT
     from experiments.run import run_experiment
 
-    summary = run_experiment(cfg, args.out, progress=not args.quiet and sys.stderr.isatty(), plots=not args.no_plots)
+    from experiments.runner import STATUS_INTERRUPTED
+
+    summary = run_experiment(cfg, args.out, progress=not args.quiet and sys.stderr.isatty(), plots=not args.no_plots,
+                             keep_on_interrupt=True)
+    if summary["status"] == STATUS_INTERRUPTED:
+        print(f"dcfsim: interrupted at t={summary['duration_s']:g} s; log and summary so far -> {args.out}",
+              file=sys.stderr)
+        return EXIT_INTERRUPTED
     if not args.quiet:
         print(_one_line(cfg.name, summary, args.out))
     return EXIT_OK if summary["status"] == "ok" else EXIT_RUN_STOPPED
@@ -244,7 +252,7 @@ def main(argv=None) -> int:
             return _STUDY_COMMANDS[args.command](args)
     except KeyboardInterrupt:
         print("dcfsim: interrupted", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
     return EXIT_BAD_INPUT
 
 

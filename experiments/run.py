@@ -1,31 +1,60 @@
 """One experiment, end to end: simulate, then write config.yaml, timeseries.nc, summary.json, plots/.
 
 Owns the order of the outputs: the dataset first (the log is kept even when the run stopped
-early), then the summary computed from it, then the plots drawn from it.
+early or was interrupted), then the summary computed from it, then the plots drawn from it; and the
+run's timing (``summary.json``'s ``timing``).
 """
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 from experiments.config import Config, config_to_yaml
 from experiments.metrics import summarize
 from experiments.outputs import write_dataset, write_json, write_text
-from experiments.runner import simulate
+from experiments.runner import STATUS_INTERRUPTED, simulate
 
 
-def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = True) -> dict:
+def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = True,
+                   keep_on_interrupt: bool = False) -> dict:
+    """Run `cfg` into `out_dir`; returns the summary.
+
+    ``timing`` in the summary (seconds, wall clock): ``setup_s`` (vehicles, formation, schedules),
+    ``loop_s`` (the tick loop), ``output_s`` (everything after the loop: dataset, NetCDF, metrics,
+    summary, plots), and its parts ``dataset_s``, ``netcdf_s``, ``metrics_s``, ``plots_s``, plus
+    ``config_dump_s`` (the resolved config to YAML, once). An interrupted run (keep_on_interrupt)
+    writes its log so far and its summary, and no plots. The summary is written before the plots
+    (so that a failure in them keeps it) and once more after them with the final timing.
+    """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    write_text(out / "config.yaml", config_to_yaml(cfg))
-    result = simulate(cfg, progress=progress)
+    t0 = time.perf_counter()
+    config_yaml = config_to_yaml(cfg)
+    write_text(out / "config.yaml", config_yaml)
+    t_dump = time.perf_counter() - t0
+    result = simulate(cfg, progress=progress, keep_on_interrupt=keep_on_interrupt, config_yaml=config_yaml)
+    t1 = time.perf_counter()
     write_dataset(out / "timeseries.nc", result.dataset)
+    t2 = time.perf_counter()
     summary = summarize(result.dataset, cfg.formation.max_radius_change_m, cfg.formation.gain_m_per_rad)
+    t3 = time.perf_counter()
     summary["wall_time_s"] = result.wall_time_s
     summary["realtime_factor"] = summary["duration_s"] / result.wall_time_s if result.wall_time_s > 0 else None
-    write_json(out / "summary.json", summary)
-    if plots:
+    timing = {"setup_s": result.setup_s, "loop_s": result.loop_s, "output_s": None, "config_dump_s": t_dump,
+              "dataset_s": result.output_s, "netcdf_s": t2 - t1, "metrics_s": t3 - t2, "plots_s": 0.0}
+    summary["timing"] = timing
+
+    def _finish() -> None:
+        timing["output_s"] = result.output_s + (time.perf_counter() - t1)
+        write_json(out / "summary.json", summary)
+
+    _finish()
+    if plots and result.status != STATUS_INTERRUPTED:
         from experiments.plots import write_plots
 
+        t4 = time.perf_counter()
         write_plots(result.dataset, out / "plots")
+        timing["plots_s"] = time.perf_counter() - t4
+        _finish()
     return summary

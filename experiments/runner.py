@@ -28,13 +28,17 @@ from experiments.tuning import keep_heap_memory
 from formation.consensus import RadiusConsensus
 
 STATUS_OK = "ok"
+STATUS_INTERRUPTED = "interrupted"  # Ctrl-C in the loop (keep_on_interrupt): the log up to it is kept
 
 
 @dataclass
 class RunResult:
     dataset: xr.Dataset
     status: str
-    wall_time_s: float
+    wall_time_s: float  # setup_s + loop_s
+    setup_s: float = 0.0  # vehicles (trim, gain design, JSBSim loads), formation, schedules, logs
+    loop_s: float = 0.0
+    output_s: float = 0.0  # building the dataset after the loop
 
 
 def build_curve(cfg: Config):
@@ -89,8 +93,15 @@ def schedule(period_s: float, step_s: float, n_steps: int) -> np.ndarray:
     return ticks[ticks <= n_steps]
 
 
-def simulate(cfg: Config, progress: bool = False) -> RunResult:
-    """Run one experiment; never raises on divergence: the status says why it stopped."""
+def simulate(cfg: Config, progress: bool = False, keep_on_interrupt: bool = False,
+             config_yaml: str | None = None) -> RunResult:
+    """Run one experiment; never raises on divergence: the status says why it stopped.
+
+    keep_on_interrupt: a KeyboardInterrupt in the loop ends the run with status "interrupted" and
+    the log so far, instead of propagating (the CLI's Ctrl-C; a sweep worker lets it propagate, so
+    that an interrupted run is never recorded as done). config_yaml: the resolved config as text, when
+    the caller has it already (it is dumped once per run: 10 000 aircraft take a while).
+    """
     keep_heap_memory()
     wall0 = time.perf_counter()
     fleet = build_vehicles(cfg)
@@ -136,6 +147,7 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
         leave=False,
         file=sys.stderr,
     )
+    loop0 = time.perf_counter()
     try:
         for k in range(n_steps + 1):
             st = fleet.state()
@@ -188,9 +200,14 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
             if k == n_steps:
                 break
             fleet.step(bank_cmd, alt_sp, speed_sp)
+    except KeyboardInterrupt:
+        if not keep_on_interrupt:
+            raise
+        status = STATUS_INTERRUPTED  # rows up to i_log are whole: a row counts once i_log moved past it
     finally:
         bar.close()
-    wall = time.perf_counter() - wall0
+    loop_end = time.perf_counter()
+    wall = loop_end - wall0
 
     # whole ticks times dt, rounded to the nanosecond so that 288 * 0.1 reads 28.8
     time_s = np.round(np.arange(i_log) * log_every * dt, 9)
@@ -234,10 +251,11 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
             "faults_json": faults_json(cfg),
             "messages_json": json.dumps(formation.message_summary()),
             "frame": "local ENU (east, north, up), metres; angles counter-clockwise from east",
-            "config_yaml": config_to_yaml(cfg),
+            "config_yaml": config_to_yaml(cfg) if config_yaml is None else config_yaml,
             **provenance_attrs(),
         },
     )
-    return RunResult(ds, status, wall)
+    return RunResult(ds, status, wall, setup_s=loop0 - wall0, loop_s=loop_end - loop0,
+                     output_s=time.perf_counter() - loop_end)
 
 
