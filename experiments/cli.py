@@ -76,9 +76,13 @@ def _fmt(value, spec, unit="", none="n/a"):
 
 
 def _one_line(name, summary, out) -> str:
+    if not summary["final_phase_error_per_edge_rad"]:
+        formation = "no graph (GVF tracking alone)"
+    else:
+        formation = (f"convergence {_fmt(summary['convergence_time_s'], '.1f', ' s', 'never')} after engage,"
+                     f" final phase error {_fmt(summary['final_phase_error_max_rad'], '.4f', ' rad')}")
     return (
-        f"{name}: status {summary['status']}, convergence {_fmt(summary['convergence_time_s'], '.1f', ' s', 'never')}"
-        f" after engage, final phase error {_fmt(summary['final_phase_error_max_rad'], '.4f', ' rad')},"
+        f"{name}: status {summary['status']}, {formation},"
         f" left area {summary['left_area']}, {_fmt(summary['realtime_factor'], '.0f', 'x')} real time -> {out}"
     )
 
@@ -88,11 +92,15 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
 
 
 def _load_config(args):
-    """The config of CONFIG and --set, or None after one 'config error:' line on stderr."""
+    """The config of CONFIG and --set, or None after one 'config error:' line on stderr; a run whose
+    logs and schedules would not fit in memory is a config error too."""
     from experiments.config import ConfigError, load_config
+    from experiments.runner import check_run_size
 
     try:
-        return load_config(args.config, args.overrides)
+        cfg = load_config(args.config, args.overrides)
+        check_run_size(cfg)
+        return cfg
     except ConfigError as err:
         print(f"config error: {err}", file=sys.stderr)
         return None

@@ -10,7 +10,10 @@ wind *from*); inside, every angle is ENU, counter-clockwise from east.
 
 from __future__ import annotations
 
+import difflib
 import math
+import types
+import typing
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -77,10 +80,13 @@ class FormationConfig(_Strict):
     timeout_s: PosFloat = 2.0  # neighbour rows older than this are not used (paper: 2 s)
     send_requires_fix: bool = True  # transmit theta only with a 3D GPS fix (paper)
     predict_phase: bool = True  # advance received phases by their age at the nominal orbital rate
-    graph: GraphConfig
+    # required with more than one aircraft and the formation enabled; without it: GVF tracking alone
+    graph: GraphConfig | None = None
 
     @model_validator(mode="after")
     def _offsets_per_edge(self):
+        if self.graph is None:
+            return self
         z = self.graph.desired_phase_deg
         if z is not None and len(z) != len(self.graph.edges):
             raise ValueError(
@@ -253,7 +259,7 @@ class Config(_Strict):
     log_dt_s: PosFloat = 0.1
     trajectory: TrajectoryConfig
     guidance: GuidanceConfig = GuidanceConfig()
-    formation: FormationConfig
+    formation: FormationConfig = FormationConfig()  # a lone aircraft needs none
     wind: WindConfig = WindConfig()
     area: AreaConfig = AreaConfig()
     kinematic: KinematicConfig = KinematicConfig()
@@ -285,7 +291,10 @@ class Config(_Strict):
         if len(set(ids)) != len(ids):
             raise ValueError(f"aircraft: ids must be unique, got {ids}")
         known = set(ids)
-        for k, (i, j) in enumerate(self.formation.graph.edges):
+        if self.formation.graph is None and self.formation.enabled and len(ids) > 1:
+            raise ValueError("formation.graph: required field is missing (needed with more than one aircraft unless"
+                             " formation.enabled is false)")
+        for k, (i, j) in enumerate(self.graph_edges):
             for end in (i, j):
                 if end not in known:
                     raise ValueError(f"formation.graph.edges[{k}]: aircraft id {end} is not in aircraft")
@@ -308,12 +317,19 @@ class Config(_Strict):
     def ids(self) -> list[int]:
         return [a.id for a in self.aircraft]
 
+    @property
+    def graph_edges(self) -> list[tuple[int, int]]:
+        """formation.graph.edges by aircraft id; none without a graph (GVF tracking alone)."""
+        g = self.formation.graph
+        return [] if g is None else list(g.edges)
+
     def edge_indices(self) -> list[tuple[int, int]]:
         index = {a.id: k for k, a in enumerate(self.aircraft)}
-        return [(index[i], index[j]) for i, j in self.formation.graph.edges]
+        return [(index[i], index[j]) for i, j in self.graph_edges]
 
     def desired_phase_rad(self) -> list[float]:
-        z = self.formation.graph.desired_phase_deg or [0.0] * len(self.formation.graph.edges)
+        g = self.formation.graph
+        z = (g.desired_phase_deg if g is not None else None) or [0.0] * len(self.graph_edges)
         return [math.radians(v) for v in z]
 
     @property
@@ -337,8 +353,45 @@ def _loc_to_str(loc) -> str:
     return out
 
 
+def _model_at(loc) -> type[BaseModel] | None:
+    """The config model that holds the last key of `loc` (a pydantic error location), if any."""
+    model: type[BaseModel] | None = Config
+    for part in loc[:-1]:
+        if isinstance(part, int) or model is None:
+            continue
+        field = model.model_fields.get(part)
+        if field is None:
+            continue  # a union member's tag in the location, not a key
+        model = _find_model(field.annotation)
+    return model
+
+
+def _find_model(annotation) -> type[BaseModel] | None:
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    if typing.get_origin(annotation) in (typing.Union, types.UnionType, list, tuple, typing.Annotated):
+        for arg in typing.get_args(annotation):
+            found = _find_model(arg)
+            if found is not None:
+                return found
+    return None
+
+
+def _unknown_key(loc) -> str:
+    """'LOC: unknown key', with the closest valid name at that level when there is one (difflib)."""
+    where = _loc_to_str(loc)
+    model = _model_at(loc)
+    if model is None or not loc or not isinstance(loc[-1], str):
+        return f"{where}: unknown key"
+    close = difflib.get_close_matches(loc[-1], list(model.model_fields), n=1, cutoff=0.6)
+    return f"{where}: unknown key" + (f" (did you mean {close[0]}?)" if close else "")
+
+
 def _format_validation_error(err: ValidationError) -> str:
-    e = err.errors(include_url=False)[0]
+    errors = err.errors(include_url=False)
+    # a misspelt key first: its "required field is missing" is a consequence, not the cause
+    unknown = [x for x in errors if x.get("type") == "extra_forbidden"]
+    e = unknown[0] if unknown else errors[0]
     loc = _loc_to_str(e.get("loc", ()))
     msg = e.get("msg", "invalid")
     if e.get("type") == "value_error":
@@ -346,7 +399,7 @@ def _format_validation_error(err: ValidationError) -> str:
         msg = msg.removeprefix("Value error, ")
         return msg if not loc else f"{loc}.{msg}"
     if e.get("type") == "extra_forbidden":
-        return f"{loc}: unknown key"
+        return _unknown_key(tuple(e.get("loc", ())))
     if e.get("type") == "missing":
         return f"{loc}: required field is missing"
     given = e.get("input")

@@ -95,7 +95,7 @@ class DistributedFormation:
             predict_phase=f.predict_phase,
         )
         neighbours: dict[int, dict[int, float]] = {a: {} for a in self.ids}
-        for (i, j), z in zip(f.graph.edges, cfg.desired_phase_rad()):
+        for (i, j), z in zip(cfg.graph_edges, cfg.desired_phase_rad()):
             neighbours[i][j] = z  # tail: desired theta_i - theta_j = z*
             neighbours[j][i] = -z
         self.nodes = [FormationNode(a, settings, neighbours[a]) for a in self.ids]

@@ -182,7 +182,7 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         "convergence_tol_rad": tol,
         "aircraft_present_at_end": [ids[q] for q in range(len(ids)) if present[q]],
         "convergence_reference_s": t_ref,
-        "convergence_time_s": convergence_time(t, err, t_ref, tol),
+        "convergence_time_s": convergence_time(t, err, t_ref, tol) if edges else None,  # no graph: no formation
         "final_phase_error_max_rad": _max(np.abs(err[-1])) if err.shape[1] and t.size else 0.0,
         "final_phase_error_per_edge_rad": [float(v) for v in err_all[-1]] if t.size else [],
         "final_radius_error_max_m": _max(np.abs(dist[-1] - ds.radius_cmd_m.values[-1])[present]) if t.size else None,

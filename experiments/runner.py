@@ -10,6 +10,7 @@ consensus in ``formation``.
 from __future__ import annotations
 
 import json
+import os
 import sys
 import time
 from dataclasses import dataclass
@@ -20,7 +21,7 @@ from tqdm import tqdm
 
 from autopilot.curves import Circle, Ellipse
 from autopilot.gvf import GVFParams, gvf_bank_on
-from experiments.config import Config, config_to_yaml
+from experiments.config import Config, ConfigError, config_to_yaml
 from experiments.formation_backends import DistributedFormation, MatrixFormation, build_gps, faults_json
 from experiments.vehicles import SIXDOF_VARS, build_vehicles
 from experiments.provenance import provenance_attrs
@@ -91,6 +92,47 @@ def schedule(period_s: float, step_s: float, n_steps: int) -> np.ndarray:
     m = np.arange(int(n_steps / per) + 2)
     ticks = np.unique(np.ceil(m * per - 1e-9).astype(np.int64))
     return ticks[ticks <= n_steps]
+
+
+_GIB = 2.0**30
+
+
+def run_size_bytes(cfg: Config) -> dict[str, float]:
+    """Memory the run's arrays take (bytes): the logs (time x aircraft per variable, time x edge) with
+    the metrics' working copies of a few of them, and the per-tick schedules (the GVF's ticks)."""
+    n_ac, n_edges = len(cfg.aircraft), len(cfg.graph_edges)
+    n_steps = cfg.ticks(cfg.duration_s)
+    n_log = n_steps // max(1, cfg.ticks(cfg.log_dt_s)) + 1
+    n_vars = len(AIRCRAFT_VARS) + (len(SIXDOF_VARS) if cfg.model == "jsbsim" else 0)
+    logs = 8.0 * n_log * ((n_vars + 6) * n_ac + 2 * n_edges)  # + distances, errors, masks in the metrics
+    n_guidance = n_steps * cfg.step_s * cfg.guidance.rate_hz + 2
+    schedules = (n_steps + 1.0) + 3 * 8.0 * n_guidance  # tick flags; multiples, ceil, unique (int64)
+    return {"logs": logs, "schedules": schedules}
+
+
+def available_memory_bytes() -> float:
+    """MemAvailable of /proc/meminfo (Linux); the physical memory elsewhere."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return float(line.split()[1]) * 1024.0
+    except OSError:
+        pass
+    return float(os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE"))
+
+
+def check_run_size(cfg: Config, available_bytes: float | None = None) -> None:
+    """ConfigError (one line naming duration_s, log_dt_s, aircraft) if the run's arrays cannot fit."""
+    size = run_size_bytes(cfg)
+    need = size["logs"] + size["schedules"]
+    avail = available_memory_bytes() if available_bytes is None else available_bytes
+    if need > avail:
+        raise ConfigError(
+            f"duration_s, log_dt_s, aircraft: {cfg.duration_s:g} s logged every {cfg.log_dt_s:g} s for"
+            f" {len(cfg.aircraft)} aircraft would need {need / _GIB:.3g} GiB of memory (logs {size['logs'] / _GIB:.3g} GiB,"
+            f" schedules {size['schedules'] / _GIB:.3g} GiB); {avail / _GIB:.3g} GiB available"
+        )
 
 
 def simulate(cfg: Config, progress: bool = False, keep_on_interrupt: bool = False,
@@ -227,8 +269,8 @@ def simulate(cfg: Config, progress: bool = False, keep_on_interrupt: bool = Fals
             "time": ("time", time_s, {"units": "s"}),
             "aircraft": ("aircraft", np.array(cfg.ids, dtype=np.int32), {"long_name": "aircraft id"}),
             "edge": ("edge", np.arange(n_edges, dtype=np.int32)),
-            "edge_tail": ("edge", np.array([e[0] for e in cfg.formation.graph.edges], dtype=np.int32)),
-            "edge_head": ("edge", np.array([e[1] for e in cfg.formation.graph.edges], dtype=np.int32)),
+            "edge_tail": ("edge", np.array([e[0] for e in cfg.graph_edges], dtype=np.int32)),
+            "edge_head": ("edge", np.array([e[1] for e in cfg.graph_edges], dtype=np.int32)),
             "edge_desired_rad": ("edge", consensus.desired_rad, {"units": "rad"}),
         },
         attrs={
