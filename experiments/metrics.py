@@ -13,7 +13,7 @@ import numpy as np
 import xarray as xr
 from scipy.spatial import cKDTree
 
-from formation.consensus import incidence_matrix, predicted_rates
+from formation.consensus import DENSE_RATE_MAX_EDGES, edge_modes, incidence_matrix, predicted_rates, rates_from_eigenvalues
 
 # measured rates are fitted on the linear, unsaturated part of each mode's decay
 _RATE_FIT_CEIL_RAD = 0.3
@@ -37,11 +37,14 @@ def convergence_time(t: np.ndarray, err: np.ndarray, engage_s: float, tol: float
     return round(float(t_a[last_bad + 1] - engage_s), 9)
 
 
-def measured_rates(ds: xr.Dataset, max_radius_change_m: float, t_from: float | None = None) -> list[float | None]:
+def measured_rates(ds: xr.Dataset, max_radius_change_m: float, t_from: float | None = None,
+                   modes: tuple[np.ndarray, np.ndarray] | None = None) -> list[float | None]:
     """Exponential rate (1/s) of each edge mode of B^T B, ascending like predicted_rates.
 
     Each mode q_i = v_i^T z~ is fitted with a log-linear least-squares line over the longest run of
-    samples after engage where no aircraft is saturated and floor < |q_i| < ceil.
+    samples after engage where no aircraft is saturated and floor < |q_i| < ceil. `modes`: the
+    (eigenvalues, eigenvectors) to fit, when only some were computed (``edge_modes`` of a big fleet);
+    default all of them.
     """
     n_ac = ds.sizes["aircraft"]
     ids = [int(a) for a in ds.aircraft.values]
@@ -49,8 +52,11 @@ def measured_rates(ds: xr.Dataset, max_radius_change_m: float, t_from: float | N
     edges = [(index[int(i)], index[int(j)]) for i, j in zip(ds.edge_tail.values, ds.edge_head.values)]
     if not edges:
         return []
-    B = incidence_matrix(edges, n_ac)
-    lam, vecs = np.linalg.eigh(B.T @ B)
+    if modes is None:
+        B = incidence_matrix(edges, n_ac)
+        lam, vecs = np.linalg.eigh(B.T @ B)
+    else:
+        lam, vecs = modes
     t = ds.time.values
     z = ds.edge_error_rad.values
     unsat = np.all(np.abs(ds.radius_cmd_m.values - ds.attrs["circle_radius_m"]) < 0.999 * max_radius_change_m, axis=1)
@@ -143,11 +149,14 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     ids = [int(x) for x in ds.aircraft.values]
     index = {x: k for k, x in enumerate(ids)}
     edges = [(index[int(i)], index[int(j)]) for i, j in zip(ds.edge_tail.values, ds.edge_head.values)]
-    pred = (
-        predicted_rates(incidence_matrix(edges, len(ids)), speed, gain_m_per_rad, a["circle_radius_m"]).tolist()
-        if 0 < len(edges) <= 2000
-        else []
-    )
+    R = a["circle_radius_m"]
+    if len(edges) <= DENSE_RATE_MAX_EDGES:  # every mode, dense
+        pred = predicted_rates(incidence_matrix(edges, len(ids)), speed, gain_m_per_rad, R).tolist() if edges else []
+        rate_modes, rates_computed = None, "all"
+    else:  # a big fleet: the slowest modes only, sparse
+        lam, vecs, rates_computed = edge_modes(edges, len(ids))
+        pred = rates_from_eigenvalues(lam, speed, gain_m_per_rad, R).tolist()
+        rate_modes = (lam, vecs)
     away = _away(ds)
     present = ~away[-1] if t.size else np.ones(len(ids), dtype=bool)
     live_edges = [k for k, (i, j) in enumerate(edges) if present[i] and present[j]]
@@ -158,7 +167,10 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
 
     # per aircraft: time flying in the formation, and time synchronised with the neighbours present
     log_dt = float(a["log_dt_s"])
-    incident = [[k for k, e in enumerate(edges) if q in e] for q in range(len(ids))]
+    incident: list[list[int]] = [[] for _ in ids]  # edges at each aircraft, ascending (O(edges), not O(n edges))
+    for k, (i, j) in enumerate(edges):
+        incident[i].append(k)
+        incident[j].append(k)
     in_form = after[:, None] & ~away
     synced = in_form.copy()
     for q, ks in enumerate(incident):
@@ -191,7 +203,8 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         "left_area": bool(np.any(dist_area[after] > a["area_radius_m"])),
         "min_separation_m": min_separation(ds),
         "predicted_rates": pred,
-        "measured_rates": measured_rates(ds, max_radius_change_m, t_ref) if len(edges) <= 2000 else [],
+        "measured_rates": measured_rates(ds, max_radius_change_m, t_ref, rate_modes),
+        "rates_computed": rates_computed,
         "time_in_formation_s": {str(ids[q]): round(float(in_form[:, q].sum() * log_dt), 9) for q in range(len(ids))},
         "time_synchronised_s": {str(ids[q]): round(float(synced[:, q].sum() * log_dt), 9) for q in range(len(ids))},
     }

@@ -1,11 +1,18 @@
 """Plots of a saved run: they read the dataset (timeseries.nc) only, never the live loop.
 
 Owns the PNG figures in a run's plots/ folder. Degrees appear here, at the edge, and nowhere inside.
+
+Big fleets: beyond BIG_FLEET aircraft (or edges) a plot draws no line per series and no legend entry
+per aircraft. Time series become their distribution over the fleet (median, 5-95 % and min-max
+bands; for the phase errors |error| as median, 90th percentile and maximum, log scale), and the top
+view draws the trails of TRAILS_SHOWN aircraft spread over the ids, decimated to at most
+TRAIL_POINTS points each, with every aircraft's last position as a dot. Up to BIG_FLEET nothing changes.
 """
 
 from __future__ import annotations
 
 import json
+import warnings
 from pathlib import Path
 
 import matplotlib
@@ -17,6 +24,48 @@ import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from experiments.outputs import save_figure  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+
+BIG_FLEET = 24  # more series than this: distribution views, no per-aircraft legend
+TRAILS_SHOWN = 60  # trails drawn in the top view of a big fleet
+TRAIL_POINTS = 300  # at most this many points per trail there
+
+
+def _is_big(count: int) -> bool:
+    return count > BIG_FLEET
+
+
+def _percentiles(values: np.ndarray, q) -> np.ndarray:
+    """nanpercentile over the series (axis 1) at each time; all-NaN times (everyone away) stay NaN."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return np.nanpercentile(values, q, axis=1)
+
+
+def _bands(ax, t, values, color="tab:blue", what="aircraft"):
+    """The distribution over the series (columns) at each time: median, 5-95 % and min-max."""
+    lo, p5, med, p95, hi = _percentiles(values, [0, 5, 50, 95, 100])
+    n = values.shape[1]
+    ax.fill_between(t, lo, hi, color=color, alpha=0.15, lw=0, label=f"min-max over {n} {what}")
+    ax.fill_between(t, p5, p95, color=color, alpha=0.35, lw=0, label="5-95 %")
+    ax.plot(t, med, color=color, lw=1.2, label="median")
+
+
+def _trails_summary(ax, ds):
+    """Top view of a big fleet: a few decimated trails, and every aircraft's last position."""
+    e, n = ds.east_m.values, ds.north_m.values
+    n_ac, n_t = e.shape[1], e.shape[0]
+    shown = np.unique(np.linspace(0, n_ac - 1, min(TRAILS_SHOWN, n_ac)).round().astype(int))
+    stride = max(1, -(-n_t // TRAIL_POINTS))
+    segs = [np.column_stack([e[::stride, k], n[::stride, k]]) for k in shown]
+    ax.add_collection(LineCollection(segs, colors=plt.cm.viridis(np.linspace(0, 1, len(shown))), lw=0.7, alpha=0.8,
+                                     label=f"trails of {len(shown)} of {n_ac} aircraft"))
+    finite = np.isfinite(e) & np.isfinite(n)
+    row = n_t - 1 - np.argmax(finite[::-1], axis=0)  # each aircraft's last logged position
+    cols = np.arange(n_ac)
+    last, last_n = np.where(finite.any(axis=0), e[row, cols], np.nan), np.where(finite.any(axis=0), n[row, cols], np.nan)
+    ax.scatter(last, last_n, s=2 if n_ac > 1000 else 6, color="tab:blue", alpha=0.5, lw=0, rasterized=True,
+               label=f"{n_ac} aircraft at the end")
 
 
 def _engage_line(ax, ds):
@@ -50,15 +99,19 @@ def plot_trajectories(ds: xr.Dataset, ax=None):
         a["circle_center_n_m"] + a["circle_radius_m"] * np.sin(th),
         color="k", lw=1.0, label="target circle",
     )
-    for k, ac in enumerate(ds.aircraft.values):
-        e, n = ds.east_m.values[:, k], ds.north_m.values[:, k]
-        (line,) = ax.plot(e, n, lw=0.9, label=f"aircraft {ac}")
-        ax.plot(e[0], n[0], "o", color=line.get_color(), ms=5)
-        ax.plot(e[-1], n[-1], ">", color=line.get_color(), ms=6)
+    big = _is_big(ds.sizes["aircraft"])
+    if big:
+        _trails_summary(ax, ds)
+    else:
+        for k, ac in enumerate(ds.aircraft.values):
+            e, n = ds.east_m.values[:, k], ds.north_m.values[:, k]
+            (line,) = ax.plot(e, n, lw=0.9, label=f"aircraft {ac}")
+            ax.plot(e[0], n[0], "o", color=line.get_color(), ms=5)
+            ax.plot(e[-1], n[-1], ">", color=line.get_color(), ms=6)
     ax.set_aspect("equal")
     ax.set_xlabel("east (m)")
     ax.set_ylabel("north (m)")
-    ax.set_title(f"{a['name']}: trajectories (o start, > end)")
+    ax.set_title(f"{a['name']}: trajectories" + ("" if big else " (o start, > end)"))
     ax.legend(loc="upper right", fontsize=8)
     ax.grid(alpha=0.3)
     return fig
@@ -69,16 +122,32 @@ def plot_phase_errors(ds: xr.Dataset, ax=None):
     if ax is None:
         fig, ax = plt.subplots(figsize=(8, 4))
     t = ds.time.values
-    for k in range(ds.sizes["edge"]):
-        label = f"edge {int(ds.edge_tail[k])}-{int(ds.edge_head[k])}"
-        ax.plot(t, np.degrees(ds.edge_error_rad.values[:, k]), lw=1, label=label)
     tol = np.degrees(ds.attrs["convergence_tol_rad"])
-    ax.axhspan(-tol, tol, color="tab:green", alpha=0.15, label="convergence tolerance")
+    big = _is_big(ds.sizes["edge"])
+    if big:  # the distribution of |error| over the edges, log scale
+        err = np.abs(np.degrees(ds.edge_error_rad.values))
+        med, p90 = _percentiles(err, [50, 90])
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            worst = np.nanmax(err, axis=1)
+        floor = 1e-3
+        ax.fill_between(t, floor, np.maximum(worst, floor), color="tab:blue", alpha=0.15, lw=0,
+                        label=f"max over {ds.sizes['edge']} edges")
+        ax.fill_between(t, floor, np.maximum(p90, floor), color="tab:blue", alpha=0.3, lw=0, label="90th percentile")
+        ax.plot(t, np.maximum(med, floor), color="tab:blue", lw=1.2, label="median")
+        ax.axhline(tol, color="tab:green", lw=1.2, label="convergence tolerance")
+        ax.set_yscale("log")
+        ax.set_ylim(floor, 200.0)
+    else:
+        for k in range(ds.sizes["edge"]):
+            label = f"edge {int(ds.edge_tail[k])}-{int(ds.edge_head[k])}"
+            ax.plot(t, np.degrees(ds.edge_error_rad.values[:, k]), lw=1, label=label)
+        ax.axhspan(-tol, tol, color="tab:green", alpha=0.15, label="convergence tolerance")
     _engage_line(ax, ds)
     _shade_faults(ax, ds)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("phase error wrap(z - z*) (deg)")
-    ax.set_title("phase error per edge")
+    ax.set_ylabel("|phase error| (deg)" if big else "phase error wrap(z - z*) (deg)")
+    ax.set_title("phase error over the edges" if big else "phase error per edge")
     ax.legend(fontsize=8, ncol=2)
     ax.grid(alpha=0.3)
     return fig
@@ -89,8 +158,11 @@ def _per_aircraft(ds, var, scale, ylabel, title, ax=None, ref=None):
     if ax is None:
         fig, ax = plt.subplots(figsize=(8, 4))
     t = ds.time.values
-    for k, ac in enumerate(ds.aircraft.values):
-        ax.plot(t, scale(ds[var].values[:, k]), lw=1, label=f"aircraft {ac}")
+    if _is_big(ds.sizes["aircraft"]):
+        _bands(ax, t, scale(ds[var].values))
+    else:
+        for k, ac in enumerate(ds.aircraft.values):
+            ax.plot(t, scale(ds[var].values[:, k]), lw=1, label=f"aircraft {ac}")
     if ref is not None:
         ax.axhline(ref, color="k", lw=0.8, ls="--")
     _engage_line(ax, ds)
@@ -143,18 +215,24 @@ def plot_sixdof(ds: xr.Dataset):
         ("voltage_v", lambda x: x, "battery voltage (V)", None),
     ]
     t = ds.time.values
+    big = _is_big(ds.sizes["aircraft"])
     for ax, (var, f, label, sp) in zip(axes.flat, panels):
-        for k, ac in enumerate(ds.aircraft.values):
-            (line,) = ax.plot(t, f(ds[var].values[:, k]), lw=0.8, label=f"aircraft {ac}")
+        if big:  # the distribution over the fleet: of the error to the setpoint where there is one
+            _bands(ax, t, f(ds[var].values) - (ds[sp].values if sp is not None else 0.0))
             if sp is not None:
-                ax.plot(t, ds[sp].values[:, k], lw=0.8, ls="--", color=line.get_color())
+                label = label.replace(" (", " - setpoint (")
+        else:
+            for k, ac in enumerate(ds.aircraft.values):
+                (line,) = ax.plot(t, f(ds[var].values[:, k]), lw=0.8, label=f"aircraft {ac}")
+                if sp is not None:
+                    ax.plot(t, ds[sp].values[:, k], lw=0.8, ls="--", color=line.get_color())
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
         _engage_line(ax, ds)
     axes[0, 0].legend(fontsize=8)
     for ax in axes[-1]:
         ax.set_xlabel("time (s)")
-    fig.suptitle(f"{ds.attrs['name']}: 6-DOF aircraft (dashed: setpoints)")
+    fig.suptitle(f"{ds.attrs['name']}: 6-DOF aircraft" + (" (over the fleet)" if big else " (dashed: setpoints)"))
     return fig
 
 

@@ -17,6 +17,15 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
+import scipy.sparse
+import scipy.sparse.linalg
+
+# Up to this many edges every mode of B^T B is computed, densely (eigh: O(m^3), ~1 s at 2000); beyond,
+# only the SPARSE_RATE_MODES slowest modes, by sparse shift-invert Lanczos. The slowest modes set the
+# convergence time; the fast ones of a big fleet die within a few task periods and a 10 000-mode
+# spectrum (or its 10 000 x 10 000 eigenvectors, 800 MB) is not worth its minutes.
+DENSE_RATE_MAX_EDGES = 2000
+SPARSE_RATE_MODES = 8
 
 
 class GraphCycleWarning(UserWarning):
@@ -69,6 +78,39 @@ def predicted_rates(B: np.ndarray, speed_mps: float, gain_m_per_rad: float, radi
     """Linearised rates V k lambda_i(B^T B) / R^2 (1/s), ascending: one per edge mode."""
     lam = np.linalg.eigvalsh(B.T @ B)
     return speed_mps * gain_m_per_rad * lam / radius_m**2
+
+
+def edge_modes(edges, n: int, dense_max: int = DENSE_RATE_MAX_EDGES, k_sparse: int = SPARSE_RATE_MODES):
+    """Eigenvalues (ascending) and eigenvectors (columns) of B^T B, and which of them were computed.
+
+    Up to `dense_max` edges: all of them (numpy eigh, as before). Beyond: the `k_sparse` smallest,
+    from scipy's ARPACK in shift-invert mode about sigma = 0 on a tree (B^T B is then positive
+    definite) and just below 0 otherwise (a cycle's null modes), with a fixed start vector so that
+    the same graph gives the same numbers. Returns (lam, vecs, note), note "all" or "slowest K of M".
+    """
+    edges = np.asarray(edges, dtype=int).reshape(-1, 2)
+    m = len(edges)
+    if m == 0:
+        return np.zeros(0), np.zeros((0, 0)), "all"
+    if m <= dense_max or k_sparse >= m - 1:
+        B = incidence_matrix(edges, n)
+        lam, vecs = np.linalg.eigh(B.T @ B)
+        return lam, vecs, "all"
+    cols = np.arange(m)
+    B = scipy.sparse.csc_matrix(
+        (np.r_[np.ones(m), -np.ones(m)], (np.r_[edges[:, 0], edges[:, 1]], np.r_[cols, cols])), shape=(n, m)
+    )
+    L = (B.T @ B).tocsc()
+    sigma = 0.0 if not has_cycle(edges.tolist(), n) else -1e-9
+    v0 = np.linspace(1.0, 2.0, m)  # any fixed vector not orthogonal to the slow modes
+    lam, vecs = scipy.sparse.linalg.eigsh(L, k=k_sparse, sigma=sigma, which="LM", v0=v0)
+    order = np.argsort(lam)
+    return lam[order], vecs[:, order], f"slowest {k_sparse} of {m}"
+
+
+def rates_from_eigenvalues(lam, speed_mps: float, gain_m_per_rad: float, radius_m: float) -> np.ndarray:
+    """V k lambda / R^2 (1/s)."""
+    return speed_mps * gain_m_per_rad * np.asarray(lam) / radius_m**2
 
 
 class RadiusConsensus:
