@@ -126,3 +126,81 @@ def test_without_a_graph_the_aircraft_fly_gvf_alone(tmp_path):
     r_end = np.hypot(ds.east_m.values[-100:, 0], ds.north_m.values[-100:, 0])
     assert np.max(np.abs(r_end - 30.0)) < 0.2  # on the 30 m circle after the capture
     assert parse_config(lone).formation.graph is None
+
+
+def _chain(n):
+    return [(i, i + 1) for i in range(n - 1)]
+
+
+def test_sparse_slowest_modes_match_the_chain_spectrum():
+    """Beyond the dense cut-off: the slowest modes of a 3001-aircraft chain against the path graph's
+    closed form lambda_k = 2 - 2 cos(pi k / n), and the same bits on a second call."""
+    from formation.consensus import DENSE_RATE_MAX_EDGES, SPARSE_RATE_MODES, edge_modes
+
+    n = 3001
+    assert n - 1 > DENSE_RATE_MAX_EDGES
+    lam, vecs, note = edge_modes(_chain(n), n)
+    k = np.arange(1, SPARSE_RATE_MODES + 1)
+    np.testing.assert_allclose(lam, 2 - 2 * np.cos(np.pi * k / n), rtol=1e-8)
+    assert note == f"slowest {SPARSE_RATE_MODES} of {n - 1}" and vecs.shape == (n - 1, SPARSE_RATE_MODES)
+    lam2, vecs2, _ = edge_modes(_chain(n), n)
+    np.testing.assert_array_equal(lam, lam2)
+    np.testing.assert_array_equal(vecs, vecs2)
+
+
+@pytest.mark.parametrize("graph", ["tree", "ring"])
+def test_sparse_modes_agree_with_the_dense_ones(graph):
+    from formation.consensus import edge_modes
+
+    n = 300
+    edges = [((i - 1) // 2, i) for i in range(1, n)] if graph == "tree" else _chain(n) + [(n - 1, 0)]
+    dense, dvec, note_d = edge_modes(edges, n)
+    sparse, svec, note_s = edge_modes(edges, n, dense_max=50, k_sparse=6)
+    assert note_d == "all" and note_s == f"slowest 6 of {len(edges)}"
+    np.testing.assert_allclose(sparse, dense[:6], rtol=1e-7, atol=1e-10)
+    # each sparse vector is an eigenvector of B^T B for its value
+    from formation.consensus import incidence_matrix
+
+    B = incidence_matrix(edges, n)
+    L = B.T @ B
+    np.testing.assert_allclose(L @ svec, svec * sparse, atol=1e-8)
+    np.testing.assert_allclose(np.linalg.norm(svec, axis=0), 1.0)
+
+
+def _big_dataset(n, duration=6.0):
+    from experiments.runner import simulate
+
+    sys.path.insert(0, str(CONFIGS.parents[1] / "bench"))
+    from make_fleet import fleet_config
+
+    from experiments.config import parse_config
+
+    return simulate(parse_config(fleet_config(n, duration))).dataset
+
+
+def test_big_fleet_plots_have_no_per_aircraft_legend_and_summarise_the_phase_errors(tmp_path):
+    import matplotlib.pyplot as plt
+
+    from experiments import plots
+
+    ds = _big_dataset(plots.BIG_FLEET + 16)
+    fig = plots.plot_trajectories(ds)
+    texts = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert len(texts) <= 5 and not any(t.startswith("aircraft ") for t in texts)
+    plt.close(fig)
+    fig = plots.plot_phase_errors(ds)
+    ax = fig.axes[0]
+    assert ax.get_yscale() == "log" and len(ax.get_lines()) <= 3  # median, tolerance, engage: not one per edge
+    # the median line is the median over the edges of |error|, in degrees
+    med = ax.get_lines()[0].get_ydata()
+    want = np.maximum(np.median(np.abs(np.degrees(ds.edge_error_rad.values)), axis=1), 1e-3)
+    np.testing.assert_allclose(med, want)
+    plt.close(fig)
+    fig = plots.plot_radius(ds)
+    assert not any(t.get_text().startswith("aircraft ") for t in fig.axes[0].get_legend().get_texts())
+    plt.close(fig)
+    assert len(plots.write_plots(ds, tmp_path)) == 5
+    small = _big_dataset(3)
+    fig = plots.plot_trajectories(small)
+    assert sum(t.get_text().startswith("aircraft ") for t in fig.axes[0].get_legend().get_texts()) == 3
+    plt.close(fig)
