@@ -51,9 +51,9 @@ def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = T
 
     _finish()
     if plots and result.status != STATUS_INTERRUPTED:
-        from experiments.plots import write_plots
-
         t4 = time.perf_counter()
+        from experiments.plots import write_plots  # matplotlib's import is part of the plots' cost
+
         write_plots(result.dataset, out / "plots")
         timing["plots_s"] = time.perf_counter() - t4
         _finish()

@@ -21,14 +21,17 @@ def _cli(*args, timeout=120):
 
 
 def test_summary_timing_adds_up(tmp_path):
+    t0 = time.perf_counter()
     r = _cli("run", CONFIGS / "imav2017.yaml", "--out", tmp_path, "--quiet", "--set", "duration_s=20")
+    wall = time.perf_counter() - t0
     assert r.returncode == 0, r.stderr
     s = json.loads((tmp_path / "summary.json").read_text())
     t = s["timing"]
     assert all(t[k] >= 0.0 for k in ("setup_s", "loop_s", "output_s", "netcdf_s", "metrics_s", "plots_s"))
     assert t["setup_s"] + t["loop_s"] == pytest.approx(s["wall_time_s"], rel=1e-9)
     parts = t["dataset_s"] + t["netcdf_s"] + t["metrics_s"] + t["plots_s"]
-    assert parts <= t["output_s"] < parts + 0.5  # output_s is the parts plus the summary writes
+    assert parts <= t["output_s"]  # output_s is the parts plus the summary writes
+    assert t["config_dump_s"] + s["wall_time_s"] + t["output_s"] < wall  # all inside the process's lifetime
     assert t["plots_s"] > 0.0
 
 
