@@ -90,8 +90,10 @@ def test_run_size_estimate_covers_what_the_run_allocates():
      "formation.graph.edgs: unknown key (did you mean edges?)"),
     (lambda d: d.__setitem__("wind", {"turbulence": {"sevrity": "light"}}),
      "wind.turbulence.sevrity: unknown key (did you mean severity?)"),
+    (lambda d: d["trajectory"].__setitem__("radius", d["trajectory"].pop("radius_m")),
+     "trajectory.radius: unknown key (did you mean radius_m?)"),  # not "trajectory.radius_m: required field ..."
     (lambda d: d.__setitem__("zzz", 1), "zzz: unknown key"),
-], ids=["top level", "list item", "nested", "optional section", "no close name"])
+], ids=["top level", "list item", "nested", "optional section", "required field", "no close name"])
 def test_a_misspelt_key_is_named_with_the_closest_valid_one_before_what_it_leaves_missing(tmp_path, mutate, needle):
     import yaml
 
