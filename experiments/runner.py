@@ -107,7 +107,9 @@ def run_size_bytes(cfg: Config) -> dict[str, float]:
     logs = 8.0 * n_log * ((n_vars + 6) * n_ac + 2 * n_edges)  # + distances, errors, masks in the metrics
     n_guidance = n_steps * cfg.step_s * cfg.guidance.rate_hz + 2
     schedules = (n_steps + 1.0) + 3 * 8.0 * n_guidance  # tick flags; multiples, ceil, unique (int64)
-    return {"logs": logs, "schedules": schedules}
+    # a JSBSim wing with its autopilot and sensors: 1.35-1.5 MiB resident each (bench/bench_sixdof_fleet.py)
+    models = 2.0 * 2**20 * n_ac if cfg.model == "jsbsim" else 0.0
+    return {"logs": logs, "schedules": schedules, "models": models}
 
 
 def available_memory_bytes() -> float:
@@ -125,13 +127,15 @@ def available_memory_bytes() -> float:
 def check_run_size(cfg: Config, available_bytes: float | None = None) -> None:
     """ConfigError (one line naming duration_s, log_dt_s, aircraft) if the run's arrays cannot fit."""
     size = run_size_bytes(cfg)
-    need = size["logs"] + size["schedules"]
+    need = size["logs"] + size["schedules"] + size["models"]
     avail = available_memory_bytes() if available_bytes is None else available_bytes
     if need > avail:
         raise ConfigError(
             f"duration_s, log_dt_s, aircraft: {cfg.duration_s:g} s logged every {cfg.log_dt_s:g} s for"
             f" {len(cfg.aircraft)} aircraft would need {need / _GIB:.3g} GiB of memory (logs {size['logs'] / _GIB:.3g} GiB,"
-            f" schedules {size['schedules'] / _GIB:.3g} GiB); {avail / _GIB:.3g} GiB available"
+            f" schedules {size['schedules'] / _GIB:.3g} GiB"
+            + (f", 6-DOF aircraft {size['models'] / _GIB:.3g} GiB" if size["models"] else "")
+            + f"); {avail / _GIB:.3g} GiB available"
         )
 
 
