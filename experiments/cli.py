@@ -1,7 +1,8 @@
 """The ``dcfsim`` command line.
 
 Exit status: 0 run finished "ok"; 1 the run stopped early (its summary says why, its log is kept);
-2 bad input (one line on stderr naming the field, never a traceback).
+2 bad input (one line on stderr naming the field, never a traceback); 130 interrupted (Ctrl-C: a
+``run`` interrupted in its loop keeps its log so far and a summary with status "interrupted").
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ import sys
 import warnings
 from pathlib import Path
 
-EXIT_OK, EXIT_RUN_STOPPED, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_OK, EXIT_RUN_STOPPED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
 class _Parser(argparse.ArgumentParser):
@@ -75,9 +76,13 @@ def _fmt(value, spec, unit="", none="n/a"):
 
 
 def _one_line(name, summary, out) -> str:
+    if not summary["final_phase_error_per_edge_rad"]:
+        formation = "no graph (GVF tracking alone)"
+    else:
+        formation = (f"convergence {_fmt(summary['convergence_time_s'], '.1f', ' s', 'never')} after engage,"
+                     f" final phase error {_fmt(summary['final_phase_error_max_rad'], '.4f', ' rad')}")
     return (
-        f"{name}: status {summary['status']}, convergence {_fmt(summary['convergence_time_s'], '.1f', ' s', 'never')}"
-        f" after engage, final phase error {_fmt(summary['final_phase_error_max_rad'], '.4f', ' rad')},"
+        f"{name}: status {summary['status']}, {formation},"
         f" left area {summary['left_area']}, {_fmt(summary['realtime_factor'], '.0f', 'x')} real time -> {out}"
     )
 
@@ -87,11 +92,15 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
 
 
 def _load_config(args):
-    """The config of CONFIG and --set, or None after one 'config error:' line on stderr."""
+    """The config of CONFIG and --set, or None after one 'config error:' line on stderr; a run whose
+    logs and schedules would not fit in memory is a config error too."""
     from experiments.config import ConfigError, load_config
+    from experiments.runner import check_run_size
 
     try:
-        return load_config(args.config, args.overrides)
+        cfg = load_config(args.config, args.overrides)
+        check_run_size(cfg)
+        return cfg
     except ConfigError as err:
         print(f"config error: {err}", file=sys.stderr)
         return None
@@ -103,7 +112,14 @@ def cmd_run(args) -> int:
         return EXIT_BAD_INPUT
     from experiments.run import run_experiment
 
-    summary = run_experiment(cfg, args.out, progress=not args.quiet and sys.stderr.isatty(), plots=not args.no_plots)
+    from experiments.runner import STATUS_INTERRUPTED
+
+    summary = run_experiment(cfg, args.out, progress=not args.quiet and sys.stderr.isatty(), plots=not args.no_plots,
+                             keep_on_interrupt=True)
+    if summary["status"] == STATUS_INTERRUPTED:
+        print(f"dcfsim: interrupted at t={summary['duration_s']:g} s; log and summary so far -> {args.out}",
+              file=sys.stderr)
+        return EXIT_INTERRUPTED
     if not args.quiet:
         print(_one_line(cfg.name, summary, args.out))
     return EXIT_OK if summary["status"] == "ok" else EXIT_RUN_STOPPED
@@ -244,7 +260,7 @@ def main(argv=None) -> int:
             return _STUDY_COMMANDS[args.command](args)
     except KeyboardInterrupt:
         print("dcfsim: interrupted", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
     return EXIT_BAD_INPUT
 
 

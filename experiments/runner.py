@@ -10,6 +10,7 @@ consensus in ``formation``.
 from __future__ import annotations
 
 import json
+import os
 import sys
 import time
 from dataclasses import dataclass
@@ -20,7 +21,7 @@ from tqdm import tqdm
 
 from autopilot.curves import Circle, Ellipse
 from autopilot.gvf import GVFParams, gvf_bank_on
-from experiments.config import Config, config_to_yaml
+from experiments.config import Config, ConfigError, config_to_yaml
 from experiments.formation_backends import DistributedFormation, MatrixFormation, build_gps, faults_json
 from experiments.vehicles import SIXDOF_VARS, build_vehicles
 from experiments.provenance import provenance_attrs
@@ -28,13 +29,17 @@ from experiments.tuning import keep_heap_memory
 from formation.consensus import RadiusConsensus
 
 STATUS_OK = "ok"
+STATUS_INTERRUPTED = "interrupted"  # Ctrl-C in the loop (keep_on_interrupt): the log up to it is kept
 
 
 @dataclass
 class RunResult:
     dataset: xr.Dataset
     status: str
-    wall_time_s: float
+    wall_time_s: float  # setup_s + loop_s
+    setup_s: float = 0.0  # vehicles (trim, gain design, JSBSim loads), formation, schedules, logs
+    loop_s: float = 0.0
+    output_s: float = 0.0  # building the dataset after the loop
 
 
 def build_curve(cfg: Config):
@@ -89,8 +94,60 @@ def schedule(period_s: float, step_s: float, n_steps: int) -> np.ndarray:
     return ticks[ticks <= n_steps]
 
 
-def simulate(cfg: Config, progress: bool = False) -> RunResult:
-    """Run one experiment; never raises on divergence: the status says why it stopped."""
+_GIB = 2.0**30
+
+
+def run_size_bytes(cfg: Config) -> dict[str, float]:
+    """Memory the run's arrays take (bytes): the logs (time x aircraft per variable, time x edge) with
+    the metrics' working copies of a few of them, and the per-tick schedules (the GVF's ticks)."""
+    n_ac, n_edges = len(cfg.aircraft), len(cfg.graph_edges)
+    n_steps = cfg.ticks(cfg.duration_s)
+    n_log = n_steps // max(1, cfg.ticks(cfg.log_dt_s)) + 1
+    n_vars = len(AIRCRAFT_VARS) + (len(SIXDOF_VARS) if cfg.model == "jsbsim" else 0)
+    logs = 8.0 * n_log * ((n_vars + 6) * n_ac + 2 * n_edges)  # + distances, errors, masks in the metrics
+    n_guidance = n_steps * cfg.step_s * cfg.guidance.rate_hz + 2
+    schedules = (n_steps + 1.0) + 3 * 8.0 * n_guidance  # tick flags; multiples, ceil, unique (int64)
+    # a JSBSim wing with its autopilot and sensors: 1.35-1.5 MiB resident each (bench/bench_sixdof_fleet.py)
+    models = 2.0 * 2**20 * n_ac if cfg.model == "jsbsim" else 0.0
+    return {"logs": logs, "schedules": schedules, "models": models}
+
+
+def available_memory_bytes() -> float:
+    """MemAvailable of /proc/meminfo (Linux); the physical memory elsewhere."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return float(line.split()[1]) * 1024.0
+    except OSError:
+        pass
+    return float(os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE"))
+
+
+def check_run_size(cfg: Config, available_bytes: float | None = None) -> None:
+    """ConfigError (one line naming duration_s, log_dt_s, aircraft) if the run's arrays cannot fit."""
+    size = run_size_bytes(cfg)
+    need = size["logs"] + size["schedules"] + size["models"]
+    avail = available_memory_bytes() if available_bytes is None else available_bytes
+    if need > avail:
+        raise ConfigError(
+            f"duration_s, log_dt_s, aircraft: {cfg.duration_s:g} s logged every {cfg.log_dt_s:g} s for"
+            f" {len(cfg.aircraft)} aircraft would need {need / _GIB:.3g} GiB of memory (logs {size['logs'] / _GIB:.3g} GiB,"
+            f" schedules {size['schedules'] / _GIB:.3g} GiB"
+            + (f", 6-DOF aircraft {size['models'] / _GIB:.3g} GiB" if size["models"] else "")
+            + f"); {avail / _GIB:.3g} GiB available"
+        )
+
+
+def simulate(cfg: Config, progress: bool = False, keep_on_interrupt: bool = False,
+             config_yaml: str | None = None) -> RunResult:
+    """Run one experiment; never raises on divergence: the status says why it stopped.
+
+    keep_on_interrupt: a KeyboardInterrupt in the loop ends the run with status "interrupted" and
+    the log so far, instead of propagating (the CLI's Ctrl-C; a sweep worker lets it propagate, so
+    that an interrupted run is never recorded as done). config_yaml: the resolved config as text, when
+    the caller has it already (it is dumped once per run: 10 000 aircraft take a while).
+    """
     keep_heap_memory()
     wall0 = time.perf_counter()
     fleet = build_vehicles(cfg)
@@ -136,6 +193,7 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
         leave=False,
         file=sys.stderr,
     )
+    loop0 = time.perf_counter()
     try:
         for k in range(n_steps + 1):
             st = fleet.state()
@@ -188,9 +246,14 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
             if k == n_steps:
                 break
             fleet.step(bank_cmd, alt_sp, speed_sp)
+    except KeyboardInterrupt:
+        if not keep_on_interrupt:
+            raise
+        status = STATUS_INTERRUPTED  # rows up to i_log are whole: a row counts once i_log moved past it
     finally:
         bar.close()
-    wall = time.perf_counter() - wall0
+    loop_end = time.perf_counter()
+    wall = loop_end - wall0
 
     # whole ticks times dt, rounded to the nanosecond so that 288 * 0.1 reads 28.8
     time_s = np.round(np.arange(i_log) * log_every * dt, 9)
@@ -210,8 +273,8 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
             "time": ("time", time_s, {"units": "s"}),
             "aircraft": ("aircraft", np.array(cfg.ids, dtype=np.int32), {"long_name": "aircraft id"}),
             "edge": ("edge", np.arange(n_edges, dtype=np.int32)),
-            "edge_tail": ("edge", np.array([e[0] for e in cfg.formation.graph.edges], dtype=np.int32)),
-            "edge_head": ("edge", np.array([e[1] for e in cfg.formation.graph.edges], dtype=np.int32)),
+            "edge_tail": ("edge", np.array([e[0] for e in cfg.graph_edges], dtype=np.int32)),
+            "edge_head": ("edge", np.array([e[1] for e in cfg.graph_edges], dtype=np.int32)),
             "edge_desired_rad": ("edge", consensus.desired_rad, {"units": "rad"}),
         },
         attrs={
@@ -234,10 +297,11 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
             "faults_json": faults_json(cfg),
             "messages_json": json.dumps(formation.message_summary()),
             "frame": "local ENU (east, north, up), metres; angles counter-clockwise from east",
-            "config_yaml": config_to_yaml(cfg),
+            "config_yaml": config_to_yaml(cfg) if config_yaml is None else config_yaml,
             **provenance_attrs(),
         },
     )
-    return RunResult(ds, status, wall)
+    return RunResult(ds, status, wall, setup_s=loop0 - wall0, loop_s=loop_end - loop0,
+                     output_s=time.perf_counter() - loop_end)
 
 
