@@ -1,16 +1,22 @@
-"""Sensors of the aircraft, vectorised over the fleet: the GPS (rate, noise, latency, 3D-fix flag).
+"""Sensors of the aircraft, vectorised over the fleet: the GPS (rate, noise, latency, 3D-fix flag) and
+the airspeed the formation node reads.
 
-Owns what an aircraft knows of its own position. Reads the true state it is handed by the runner
-and returns the sensed one; it never reaches into a model. Noise comes from its own generator.
+Owns what an aircraft knows of its own position, ground velocity and airspeed. Reads the true state it
+is handed by the runner and returns the sensed one; it never reaches into a model. Every aircraft has
+its own generator (spawned from the run's seed by its id, by the caller), and draws the same numbers
+whatever the rest of the fleet does: adding an aircraft or a fault leaves everybody else's noise alone.
 """
 
 from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+
+_DRAWS_PER_FIX = 4  # east, north, velocity east, velocity north: drawn always, so streams stay aligned
 
 
 @dataclass(frozen=True)
@@ -21,18 +27,43 @@ class GpsSettings:
     velocity_noise_mps: float = 0.1  # per horizontal axis (Doppler velocity is far better than position)
 
 
+class _Blocks:
+    """Standard normals pre-drawn in blocks, one generator per aircraft: row m is fix m of every aircraft.
+
+    Chunked draws from a numpy Generator continue one sequence, so the block length (chosen from the
+    fleet size to bound memory) does not change any aircraft's numbers."""
+
+    def __init__(self, rngs: Sequence[np.random.Generator], width: int) -> None:
+        self.rngs, self.width = list(rngs), width
+        self.block = max(1, min(256, 2**20 // max(1, len(self.rngs) * width)))
+        self._buf = np.empty((self.block, len(self.rngs), width))
+        self._i = self.block
+
+    def next(self) -> np.ndarray:
+        if self._i == self.block:
+            for k, rng in enumerate(self.rngs):
+                self._buf[:, k, :] = rng.standard_normal((self.block, self.width))
+            self._i = 0
+        row = self._buf[self._i]
+        self._i += 1
+        return row
+
+
 class Gps:
     """Fix m is measured at the first tick at or after m / rate_hz (so 4 Hz holds on average when 1/rate
-    is not a whole number of ticks) and published latency_s later; an outage clears the fix flag."""
+    is not a whole number of ticks) and published latency_s later; an outage clears the fix flag and
+    keeps the last fix (position, velocity, time)."""
 
-    def __init__(self, settings: GpsSettings, n: int, dt_s: float, rng: np.random.Generator) -> None:
+    def __init__(self, settings: GpsSettings, n: int, dt_s: float, rngs: Sequence[np.random.Generator]) -> None:
+        if len(rngs) != n:
+            raise ValueError(f"rngs: need one generator per aircraft ({n}), got {len(rngs)}")
         self.s = settings
         self.dt_s = dt_s
         self.ticks_per_fix = max(1.0, 1.0 / (settings.rate_hz * dt_s))
         self._next_fix = 0
         self._next_tick = 0  # tick of fix number _next_fix
         self.delay_ticks = int(round(settings.latency_s / dt_s))
-        self.rng = rng
+        self._noise = _Blocks(rngs, _DRAWS_PER_FIX)
         self.east_m = np.full(n, np.nan)
         self.north_m = np.full(n, np.nan)
         self.up_m = np.full(n, np.nan)
@@ -40,12 +71,35 @@ class Gps:
         self.vel_n_mps = np.zeros(n)
         self.fix_time_s = np.full(n, -np.inf)
         self.fix = np.zeros(n, dtype=bool)
+        self.course_rate_radps = np.zeros(n)  # from the last two fixes' velocities
         self._line: deque = deque()
 
-    def dead_reckoned(self, now_s: float) -> tuple[np.ndarray, np.ndarray]:
-        """Position now from the last fix advanced along its velocity (an INS in its simplest form)."""
-        age = np.where(self.fix, now_s - self.fix_time_s, 0.0) if not self.fix.all() else now_s - self.fix_time_s
-        return self.east_m + self.vel_e_mps * age, self.north_m + self.vel_n_mps * age
+    def fix_ticks(self, n_steps: int) -> np.ndarray:
+        """Ticks at which fixes are measured up to n_steps (the schedule update() follows)."""
+        m = np.arange(int(n_steps / self.ticks_per_fix) + 2)
+        ticks = np.unique(np.ceil(m * self.ticks_per_fix - 1e-9).astype(np.int64))
+        return ticks[ticks <= n_steps]
+
+    def dead_reckoned(self, now_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Position and ground velocity now: the last fix propagated with its velocity, turning at the
+        course rate of the last two fixes (constant turn rate and speed: on a circle the GPS velocity
+        of a fix 0.05-0.3 s old lags the course by the turn it has made since, which the guidance would
+        otherwise fly as a steady error inward). During an outage the last fix keeps being propagated;
+        before the first fix the position is NaN."""
+        age = now_s - self.fix_time_s
+        age = np.where(np.isfinite(age), age, 0.0)
+        w = self.course_rate_radps
+        wa = w * age
+        small = np.abs(wa) < 1e-6
+        w_safe = np.where(small, 1.0, w)
+        s_, c_ = np.sin(wa), np.cos(wa)
+        # integral of R(w t) v dt over [0, age]: A v with A = [[sin, -(1 - cos)], [1 - cos, sin]] / w
+        f1 = np.where(small, age, s_ / w_safe)
+        f2 = np.where(small, 0.5 * w * age * age, (1.0 - c_) / w_safe)
+        ve, vn = self.vel_e_mps, self.vel_n_mps
+        east = self.east_m + f1 * ve - f2 * vn
+        north = self.north_m + f2 * ve + f1 * vn
+        return east, north, c_ * ve - s_ * vn, s_ * ve + c_ * vn
 
     def update(self, tick: int, east_m, north_m, up_m, available, vel_e_mps=None, vel_n_mps=None) -> None:
         """Measure on the GPS's own ticks, then publish the fixes whose latency has passed.
@@ -55,21 +109,37 @@ class Gps:
         if tick >= self._next_tick:
             self._next_fix += 1
             self._next_tick = math.ceil(self._next_fix * self.ticks_per_fix - 1e-9)
+            w = self._noise.next()  # (n, 4): every aircraft draws its four numbers, outage or not
             e, n = np.array(east_m, dtype=float), np.array(north_m, dtype=float)
             ve = np.zeros(e.size) if vel_e_mps is None else np.array(vel_e_mps, dtype=float)
             vn = np.zeros(e.size) if vel_n_mps is None else np.array(vel_n_mps, dtype=float)
             if self.s.noise_m > 0.0:
-                e += self.s.noise_m * self.rng.standard_normal(e.size)
-                n += self.s.noise_m * self.rng.standard_normal(n.size)
+                e += self.s.noise_m * w[:, 0]
+                n += self.s.noise_m * w[:, 1]
             if self.s.velocity_noise_mps > 0.0 and vel_e_mps is not None:
-                ve += self.s.velocity_noise_mps * self.rng.standard_normal(e.size)
-                vn += self.s.velocity_noise_mps * self.rng.standard_normal(e.size)
+                ve += self.s.velocity_noise_mps * w[:, 2]
+                vn += self.s.velocity_noise_mps * w[:, 3]
             self._line.append((tick + self.delay_ticks, e, n, np.array(up_m, dtype=float), tick * self.dt_s,
                                np.array(available, dtype=bool), ve, vn))
         line = self._line
         while line and line[0][0] <= tick:
             _, e, n, u, t, ok, ve, vn = line.popleft()
+            dt_fix = t - self.fix_time_s[ok]
+            turn = np.angle(np.exp(1j * (np.arctan2(vn[ok], ve[ok]) - np.arctan2(self.vel_n_mps[ok], self.vel_e_mps[ok]))))
+            self.course_rate_radps[ok] = np.where(np.isfinite(dt_fix) & (dt_fix > 0), turn / np.where(dt_fix > 0, dt_fix, 1.0), 0.0)
             self.east_m[ok], self.north_m[ok], self.up_m[ok] = e[ok], n[ok], u[ok]
             self.vel_e_mps[ok], self.vel_n_mps[ok] = ve[ok], vn[ok]
             self.fix_time_s[ok] = t
             self.fix = ok.copy()
+
+
+class Airspeed:
+    """The pitot airspeed a node reads at its task: truth plus white noise, one generator per aircraft."""
+
+    def __init__(self, noise_mps: float, rngs: Sequence[np.random.Generator]) -> None:
+        self.noise_mps = float(noise_mps)
+        self.rngs = list(rngs)
+
+    def read(self, k: int, true_mps: float) -> float:
+        w = float(self.rngs[k].standard_normal())  # drawn always: the stream does not depend on the noise level
+        return float(true_mps) + self.noise_mps * w

@@ -76,7 +76,14 @@ class FormationConfig(_Strict):
     convergence_tol_rad: PosFloat = 0.05
     timeout_s: PosFloat = 2.0  # neighbour rows older than this are not used (paper: 2 s)
     send_requires_fix: bool = True  # transmit theta only with a 3D GPS fix (paper)
-    predict_phase: bool = True  # advance received phases by their age at the nominal orbital rate
+    predict_phase: bool = True  # advance phases by their age (GPS-time stamps) to the task time
+    # the rate a received phase is advanced at: the sender's (in its THETA message, from its GPS ground
+    # velocity) or the still-air rate -s V / R from the receiver's sensed airspeed
+    phase_rate: Literal["sender", "still_air"] = "sender"
+    # each node's first task: a seeded random offset in [0, period) after engage, or all on one tick
+    task_offset: Literal["random", "aligned"] = "random"
+    clock_drift_ppm: NonNegFloat = 0.0  # each aircraft's oscillator drifts by a draw within +-this
+    phase_quantum_deg: NonNegFloat = 0.1  # theta on the air (Paparazzi: int16 tenths of a degree); 0 = exact
     graph: GraphConfig
 
     @model_validator(mode="after")
@@ -236,7 +243,7 @@ class SensorsConfig(_Strict):
     """Sensed values for the autopilot (6-DOF) and the navigation estimate used by the guidance."""
 
     # truth: an ideal INS (position and ground velocity as flown); gps: the last fix dead-reckoned with its velocity
-    navigation: Literal["gps", "truth"] = "truth"
+    navigation: Literal["gps", "truth"] = "gps"
     attitude_noise_deg: NonNegFloat = 0.3
     rate_noise_dps: NonNegFloat = 0.5
     rate_bias_dps: NonNegFloat = 0.2  # each axis of each aircraft draws a constant bias of this std

@@ -7,6 +7,12 @@ Both backends expose per-aircraft arrays: ``u_r`` (m), the guidance centre ``tar
 and radius ``target_r`` (the formation circle grown by u_r, or a holding circle while away), and
 ``gps_ok`` (False during a GPS outage). Per tick the runner calls ``apply_events`` (faults), updates
 the GPS it owns, then ``update``.
+
+Each on-board node keeps its own clock: its first task falls at a seeded random offset in [0, period)
+after engage (``formation.task_offset: random``; ``aligned`` puts every task on the same tick) and its
+oscillator may drift (``formation.clock_drift_ppm``). Random sources are spawned from the run's seed by
+aircraft id (GPS, airspeed, clock) and by directed link (radio), so adding an aircraft or a fault leaves
+everybody else's draws alone.
 """
 
 from __future__ import annotations
@@ -16,18 +22,66 @@ import math
 
 import numpy as np
 
-from autopilot.sensors import Gps, GpsSettings
+from autopilot.sensors import Airspeed, Gps, GpsSettings
 from experiments.config import Config
 from formation.consensus import RadiusConsensus
 from formation.node import FormationNode, NodeSettings, OwnSense
 from formation.radio import BurstSettings, Radio, RadioSettings
+from formation.staleness import expected_age_s, predicted_bias
 
-# named random streams, spawned from the run's seed
-STREAM_RADIO, STREAM_GPS = 1, 2
+# named random streams, spawned from the run's seed (3 and 4 are the 6-DOF wing's, experiments.vehicles)
+STREAM_RADIO, STREAM_GPS, STREAM_CLOCK, STREAM_AIRSPEED = 1, 2, 5, 6
+_STALENESS_MAX_AIRCRAFT = 200  # the predicted bias walks every task of the steady window: small fleets only
 
 
-def rng_for(seed: int, stream: int) -> np.random.Generator:
-    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(stream,)))
+def rng_for(seed: int, stream: int, *key: int) -> np.random.Generator:
+    """The generator of one source: a stream, and an aircraft id (or a link) where it is per aircraft."""
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(stream, *key)))
+
+
+def steady_window(cfg: Config) -> tuple[float, float]:
+    """The last third of the time after engage (or after the last rejoin): where the bias is measured."""
+    t_ref = cfg.formation.engage_s
+    for f in cfg.faults:
+        if f.kind == "leave" and f.end_s is not None and f.end_s <= cfg.duration_s:
+            t_ref = max(t_ref, f.end_s)
+    return t_ref + 2.0 * (cfg.duration_s - t_ref) / 3.0, cfg.duration_s
+
+
+class TaskClock:
+    """When each node's periodic task fires, in integer ticks: task m of node k at the first tick at or
+    after engage + (offset_k + m period) / (1 + drift_k)."""
+
+    def __init__(self, cfg: Config) -> None:
+        f = cfg.formation
+        self.engage_tick = _engage_tick(cfg)
+        self.per = f.period_s / cfg.step_s  # ticks per period (a whole number, checked by the config)
+        off, drift = [], []
+        for a in cfg.aircraft:
+            u_off, u_drift = rng_for(cfg.seed, STREAM_CLOCK, a.id).random(2)
+            off.append(u_off * self.per if f.task_offset == "random" else 0.0)
+            drift.append((2.0 * u_drift - 1.0) * f.clock_drift_ppm * 1e-6)
+        self.offset_ticks = np.array(off)
+        self.drift = np.array(drift)
+        self.count = np.zeros(len(off), dtype=np.int64)
+        self.next_tick = self.tick_of(np.arange(len(off)), self.count)
+
+    def tick_of(self, k, m) -> np.ndarray:
+        local = (self.offset_ticks[k] + np.asarray(m) * self.per) / (1.0 + self.drift[k])
+        return self.engage_tick + np.ceil(local - 1e-6).astype(np.int64)
+
+    def due(self, tick: int) -> np.ndarray:
+        k = np.flatnonzero(self.next_tick <= tick)
+        if k.size:
+            self.count[k] += 1
+            self.next_tick[k] = self.tick_of(k, self.count[k])
+        return k
+
+    def ticks(self, k: int, last_tick: int) -> np.ndarray:
+        """Every task tick of node k up to last_tick."""
+        m = np.arange(int(last_tick / self.per) + 2)
+        t = self.tick_of(np.full(m.size, k), m)
+        return t[t <= last_tick]
 
 
 def _engage_tick(cfg: Config) -> int:
@@ -62,13 +116,16 @@ class MatrixFormation:
         np.add(self.cfg.trajectory.radius_m, self.u_r, out=self.target_r)
 
     def table_sizes(self, tick: int) -> np.ndarray:
-        deg = np.bincount(self.consensus.tail, minlength=self.u_r.size) + np.bincount(
-            self.consensus.head, minlength=self.u_r.size
-        )
-        return deg if tick >= self.engage_tick else np.zeros_like(deg)
+        """The matrix form has no neighbour tables: nothing is heard, so nothing is logged (NaN)."""
+        return np.full(self.u_r.size, np.nan)
 
     def message_summary(self) -> dict:
         return {}
+
+    def staleness(self) -> dict:
+        """The matrix form compares true phases at the task instant: no ages, no predicted bias."""
+        n_edges = len(self.consensus.tail)
+        return {"predicted_phase_bias_rad": [0.0] * n_edges, "predicted_phase_bias_note": "matrix form: no ages"}
 
 
 class DistributedFormation:
@@ -93,12 +150,16 @@ class DistributedFormation:
             timeout_s=f.timeout_s,
             send_requires_fix=f.send_requires_fix,
             predict_phase=f.predict_phase,
+            phase_rate=f.phase_rate,
+            phase_quantum_rad=math.radians(f.phase_quantum_deg),
         )
         neighbours: dict[int, dict[int, float]] = {a: {} for a in self.ids}
         for (i, j), z in zip(f.graph.edges, cfg.desired_phase_rad()):
             neighbours[i][j] = z  # tail: desired theta_i - theta_j = z*
             neighbours[j][i] = -z
         self.nodes = [FormationNode(a, settings, neighbours[a]) for a in self.ids]
+        self.clock = TaskClock(cfg)
+        self.airspeed = Airspeed(cfg.sensors.airspeed_noise_mps, [rng_for(cfg.seed, STREAM_AIRSPEED, a) for a in self.ids])
         net = cfg.network
         self.radio = Radio(
             RadioSettings(
@@ -110,7 +171,8 @@ class DistributedFormation:
                 max_rate_hz=net.max_rate_hz,
             ),
             cfg.step_s,
-            rng_for(cfg.seed, STREAM_RADIO),
+            cfg.seed,
+            STREAM_RADIO,
         )
         self.gps = gps
         self.u_r = np.zeros(n)
@@ -178,24 +240,75 @@ class DistributedFormation:
         t = tick * self.cfg.step_s
         for msg in self.radio.deliver(tick):
             self.nodes[self.index[msg.dst]].receive(msg, t)
-        if not self.cfg.formation.enabled or tick < self.engage_tick or (tick - self.engage_tick) % self.every:
+        if not self.cfg.formation.enabled or tick < self.engage_tick:
             return
         gps, R = self.gps, self.cfg.trajectory.radius_m
-        for k, node in enumerate(self.nodes):
+        for k in self.clock.due(tick).tolist():
+            node = self.nodes[k]
             if self.away[k]:
                 self.used[k] = 0
                 continue
             if not math.isfinite(gps.east_m[k]):
                 continue  # no fix yet since power-up
+            # t is GPS time: the node reads it from its receiver (its own oscillator drifts by ppm, which
+            # moves when its task fires, not what the GPS time says)
             out = node.periodic(
                 t, OwnSense(float(gps.east_m[k]), float(gps.north_m[k]), float(gps.fix_time_s[k]), bool(gps.fix[k]),
-                            float(st.airspeed_mps[k]))
+                            self.airspeed.read(k, st.airspeed_mps[k]), float(gps.vel_e_mps[k]),
+                            float(gps.vel_n_mps[k]))
             )
             self.u_r[k] = out.u_r_m
             self.target_r[k] = R + out.u_r_m
             self.used[k] = out.used
             if out.outbox:
                 self._send(out.outbox, tick)
+
+    def staleness(self) -> dict:
+        """The predicted steady edge errors from the ages this run's schedule gives (formation.staleness).
+
+        Ages are averaged over the receiver's tasks in the steady window (the last third after engage or
+        the last rejoin), over the radio's jitter and mean loss; own ages from the GPS schedule."""
+        cfg, f = self.cfg, self.cfg.formation
+        n = len(self.ids)
+        if n > _STALENESS_MAX_AIRCRAFT or not f.enabled:
+            return {"predicted_phase_bias_rad": None,
+                    "predicted_phase_bias_note": f"not computed (more than {_STALENESS_MAX_AIRCRAFT} aircraft or formation off)"}
+        dt = cfg.step_s
+        n_steps = cfg.ticks(cfg.duration_s)
+        t0, t1 = steady_window(cfg)
+        fixes = self.gps.fix_ticks(n_steps)
+        published = fixes + self.gps.delay_ticks
+
+        def stamps_at(ticks):  # GPS time of the newest fix published by each tick (NaN before the first)
+            idx = np.searchsorted(published, ticks, side="right") - 1
+            return np.where(idx >= 0, fixes[np.maximum(idx, 0)] * dt, np.nan)
+
+        tasks = [self.clock.ticks(k, n_steps) for k in range(n)]
+        window = [tk[(tk * dt >= t0 - 1e-9) & (tk * dt <= t1 + 1e-9)] for tk in tasks]
+        own = [float(np.mean(w * dt - stamps_at(w))) if w.size else 0.0 for w in window]
+        net = cfg.network
+        loss = RadioSettings(loss=net.loss, burst=None if net.burst is None else BurstSettings(**net.burst.model_dump())).mean_loss()
+        ages = {}
+        for (i, j) in cfg.edge_indices():
+            for a, b in ((i, j), (j, i)):
+                ok = np.isfinite(stamps_at(tasks[b]))
+                ages[(a, b)] = expected_age_s(window[a], tasks[b][ok], stamps_at(tasks[b][ok]), dt,
+                                              net.latency_s, net.jitter_s, loss)
+        if f.predict_phase:
+            rate_hat = "exact" if f.phase_rate == "sender" else -cfg.trajectory.direction_sign * cfg.aircraft[0].airspeed_mps / cfg.trajectory.radius_m
+        else:
+            rate_hat = None
+        z, omega = predicted_bias(cfg.edge_indices(), n, cfg.desired_phase_rad(), ages, own,
+                                  float(np.mean([a.airspeed_mps for a in cfg.aircraft])), cfg.trajectory.radius_m,
+                                  f.gain_m_per_rad, cfg.trajectory.direction_sign, rate_hat)
+        return {
+            "predicted_phase_bias_rad": [float(v) for v in z],
+            "predicted_phase_bias_note": "linear equilibrium of the law with this run's mean ages; still air, equal speeds",
+            "predicted_phase_rate_radps": omega,
+            "task_offsets_s": {str(a): float(self.clock.offset_ticks[k] * dt) for k, a in enumerate(self.ids)},
+            "link_ages_s": {f"{self.ids[a]}<-{self.ids[b]}": v for (a, b), v in sorted(ages.items())},
+            "own_fix_ages_s": {str(a): own[k] for k, a in enumerate(self.ids)},
+        }
 
     def table_sizes(self, tick: int) -> np.ndarray:
         """Rows each node used at its last task (neighbours heard within the timeout)."""
@@ -218,7 +331,7 @@ class DistributedFormation:
 def build_gps(cfg: Config) -> Gps:
     g = cfg.gps
     return Gps(GpsSettings(g.rate_hz, g.noise_m, g.latency_s, g.velocity_noise_mps), len(cfg.aircraft), cfg.step_s,
-               rng_for(cfg.seed, STREAM_GPS))
+               [rng_for(cfg.seed, STREAM_GPS, a) for a in cfg.ids])
 
 
 def faults_json(cfg: Config) -> str:

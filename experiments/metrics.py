@@ -111,6 +111,11 @@ def _finite_or_none(obj):
     return obj
 
 
+def _mean_finite(x: np.ndarray) -> float | None:
+    x = x[np.isfinite(x)]
+    return float(x.mean()) if x.size else None
+
+
 def _away(ds: xr.Dataset) -> np.ndarray:
     return ds.away.values > 0.5 if "away" in ds else np.zeros(ds.east_m.shape, dtype=bool)
 
@@ -129,7 +134,9 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     """The summary.json metrics (SI units) of a saved run.
 
     With faults, the convergence figures are over the aircraft present at the end (edges with both
-    ends present) and convergence_time_s is counted from the last rejoin.
+    ends present) and convergence_time_s is counted from the last rejoin. A run that stopped early, or
+    that has no edge among the aircraft present, gets no convergence time (null) and a
+    ``convergence_note`` that says why: a truncated log would flatter it.
     """
     a = ds.attrs
     t = ds.time.values
@@ -161,11 +168,26 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     incident = [[k for k, e in enumerate(edges) if q in e] for q in range(len(ids))]
     in_form = after[:, None] & ~away
     synced = in_form.copy()
+    measured = np.zeros_like(in_form)  # at least one edge to an aircraft present: something to be synchronised with
     for q, ks in enumerate(incident):
         for k in ks:
             i, j = edges[k]
-            both = ~away[:, i] & ~away[:, j]
+            both = ~away[:, i] & ~away[:, j] & np.isfinite(err_all[:, k])
+            measured[:, q] |= both
             synced[:, q] &= ~both | (np.abs(err_all[:, k]) < tol)
+    synced &= measured
+
+    conv, note = None, None
+    if a["status"] != "ok":
+        note = f"run stopped early ({a['status']}): no convergence time from a truncated log"
+    elif not live_edges:
+        note = "no edge among the aircraft present at the end: nothing to converge"
+    else:
+        conv = convergence_time(t, err, t_ref, tol)
+        if conv is None:
+            note = "the largest edge error is not below the tolerance at the end of the run"
+    steady = t >= t_ref + 2.0 * ((t[-1] if t.size else t_ref) - t_ref) / 3.0 - 1e-9
+    staleness = json.loads(a.get("staleness_json", "{}"))
 
     def _max(x):
         return float(np.nanmax(x)) if x.size and np.any(np.isfinite(x)) else None
@@ -182,8 +204,9 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         "convergence_tol_rad": tol,
         "aircraft_present_at_end": [ids[q] for q in range(len(ids)) if present[q]],
         "convergence_reference_s": t_ref,
-        "convergence_time_s": convergence_time(t, err, t_ref, tol),
-        "final_phase_error_max_rad": _max(np.abs(err[-1])) if err.shape[1] and t.size else 0.0,
+        "convergence_time_s": conv,
+        "convergence_note": note,
+        "final_phase_error_max_rad": _max(np.abs(err[-1])) if err.shape[1] and t.size else None,
         "final_phase_error_per_edge_rad": [float(v) for v in err_all[-1]] if t.size else [],
         "final_radius_error_max_m": _max(np.abs(dist[-1] - ds.radius_cmd_m.values[-1])[present]) if t.size else None,
         "max_distance_from_center_m": _max(dist[after][:, present[:]] if after.any() else dist[after]),
@@ -194,6 +217,11 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         "measured_rates": measured_rates(ds, max_radius_change_m, t_ref) if len(edges) <= 2000 else [],
         "time_in_formation_s": {str(ids[q]): round(float(in_form[:, q].sum() * log_dt), 9) for q in range(len(ids))},
         "time_synchronised_s": {str(ids[q]): round(float(synced[:, q].sum() * log_dt), 9) for q in range(len(ids))},
+        # mean edge error over the last third of the time after the reference, beside its prediction
+        "steady_phase_bias_rad": [_mean_finite(err_all[steady, k]) for k in range(err_all.shape[1])],
+        **{k: v for k, v in staleness.items() if k.startswith("predicted_phase_bias")},
+        **({"staleness": {k: v for k, v in staleness.items() if not k.startswith("predicted_phase_bias")}}
+           if staleness else {}),
     }
     out.update(json.loads(a.get("messages_json", "{}")))
     if "alt_sp_m" in ds:  # 6-DOF: holds judged after capture (from engage on), energy per aircraft

@@ -145,8 +145,7 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
             formation.update(k, st)
             if is_guidance[k] and k < n_steps:
                 if use_gps_nav:  # what the aircraft knows: its last fix, dead-reckoned to now
-                    nav_e, nav_n = gps.dead_reckoned(k * dt)
-                    nav_ve, nav_vn = gps.vel_e_mps, gps.vel_n_mps
+                    nav_e, nav_n, nav_ve, nav_vn = gps.dead_reckoned(k * dt)
                     if not np.all(np.isfinite(nav_e)):  # no fix yet: fly on truth until the first fix
                         ok = np.isfinite(nav_e)
                         nav_e, nav_n = np.where(ok, nav_e, st.east_m), np.where(ok, nav_n, st.north_m)
@@ -233,6 +232,7 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
             "formation_mode": cfg.formation.mode,
             "faults_json": faults_json(cfg),
             "messages_json": json.dumps(formation.message_summary()),
+            "staleness_json": json.dumps(formation.staleness()),
             "frame": "local ENU (east, north, up), metres; angles counter-clockwise from east",
             "config_yaml": config_to_yaml(cfg),
             **provenance_attrs(),

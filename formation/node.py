@@ -9,6 +9,14 @@ and what arrives in its inbox: no fleet, no runner, no true state. Never imports
 The law, per aircraft: u_i = -s k sum_j wrap(theta_i - theta_j - delta_ij), saturated, where delta_ij
 is z* of the edge (i, j) seen from i (z*_k if i is the tail of edge k, -z*_k if it is the head). Summed
 over the aircraft this is the matrix form -s k B wrap(B^T theta - z*).
+
+What the node knows of time and phase: its own GPS fix (position, ground velocity, GPS time of the
+fix), its sensed airspeed, and the messages, which carry the GPS time of the fix they report. With
+``predict_phase`` the node advances its own phase and each neighbour's to the task time, at the
+sender's phase rate (``phase_rate: sender``, carried in the THETA message and computed by the sender
+from its own GPS ground velocity) or at the still-air rate -s V / R from its own sensed airspeed
+(``still_air``). The phase is computed from a position and the curve in one place (``phase_of``,
+``phase_rate_of``), so another curve changes only those two.
 """
 
 from __future__ import annotations
@@ -19,7 +27,7 @@ from enum import Enum
 
 
 class Kind(str, Enum):
-    THETA = "theta"  # "my phase is theta, measured at stamp_s"
+    THETA = "theta"  # "my phase is theta (and it moves at rate), measured at stamp_s"
     JOIN = "join"  # "register me in your table, with this offset (from my side)"
     LEAVE = "leave"  # "delete me from your table"
 
@@ -32,6 +40,7 @@ class Message:
     stamp_s: float  # GPS time of the measurement (THETA) or of sending
     theta_rad: float = 0.0
     offset_rad: float = 0.0  # JOIN: desired theta_src - theta_dst
+    rate_radps: float = 0.0  # THETA: the sender's phase rate, from its own GPS ground velocity
 
 
 @dataclass(frozen=True)
@@ -41,9 +50,11 @@ class NodeSettings:
     direction: int  # s: +1 clockwise, -1 counter-clockwise
     gain_m_per_rad: float
     max_radius_change_m: float
-    timeout_s: float = 2.0  # the paper's 2 s
+    timeout_s: float = 2.0  # the paper's 2 s; also how old the node's own fix may be
     send_requires_fix: bool = True  # the paper: transmit only with a 3D fix
-    predict_phase: bool = True  # advance a neighbour's phase by its age at the nominal orbital rate
+    predict_phase: bool = True  # advance phases by their age (own fix and neighbours') to the task time
+    phase_rate: str = "sender"  # sender: each neighbour at the rate it sent; still_air: -s V_sensed / R
+    phase_quantum_rad: float = 0.0  # resolution of theta on the air (Paparazzi: int16 tenths of a degree)
 
 
 @dataclass
@@ -54,17 +65,20 @@ class NeighbourEntry:
     theta_rad: float | None = None
     stamp_s: float = -math.inf  # GPS time of theta_j
     received_s: float = -math.inf  # local time the row was last refreshed
+    rate_radps: float = 0.0  # the neighbour's phase rate, as it sent it
 
 
 @dataclass(frozen=True)
 class OwnSense:
-    """What the aircraft senses of itself at the task: its latest GPS fix and airspeed."""
+    """What the aircraft senses of itself at the task: its latest GPS fix and its airspeed."""
 
     east_m: float
     north_m: float
     fix_time_s: float  # GPS time at which that position was valid
     fix: bool
-    airspeed_mps: float
+    airspeed_mps: float  # sensed (pitot)
+    vel_e_mps: float = 0.0  # GPS ground velocity of the fix
+    vel_n_mps: float = 0.0
 
 
 @dataclass
@@ -79,9 +93,18 @@ def _wrap(a: float) -> float:
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
+def quantise(theta_rad: float, quantum_rad: float) -> float:
+    """theta as it goes on the air: wrapped, rounded to the quantum (0: exact)."""
+    if quantum_rad <= 0.0:
+        return theta_rad
+    return round(_wrap(theta_rad) / quantum_rad) * quantum_rad
+
+
 class FormationNode:
     def __init__(self, node_id: int, settings: NodeSettings, neighbours: dict[int, float]) -> None:
         """neighbours: the configured neighbour ids with the desired offset theta_i - theta_j of each."""
+        if settings.phase_rate not in ("sender", "still_air"):
+            raise ValueError(f"phase_rate: sender or still_air, got {settings.phase_rate!r}")
         self.id = int(node_id)
         self.settings = settings
         self.table: dict[int, NeighbourEntry] = {j: NeighbourEntry(float(d)) for j, d in neighbours.items()}
@@ -89,6 +112,20 @@ class FormationNode:
         self._offsets = dict(neighbours)
         self.u_r_m = 0.0
         self.theta_rad: float | None = None
+        self._joining: set[int] = set()  # neighbours asked to register us whose phase we have not heard since
+        self._join_since_s = -math.inf
+
+    # --- the phase from the aircraft's own position and the curve (a circle here) ---
+    def phase_of(self, east_m: float, north_m: float) -> float:
+        c = self.settings.center_en_m
+        return math.atan2(north_m - c[1], east_m - c[0])
+
+    def phase_rate_of(self, east_m: float, north_m: float, vel_e_mps: float, vel_n_mps: float) -> float:
+        """d theta / dt of a point moving at this ground velocity (rad/s)."""
+        c = self.settings.center_en_m
+        de, dn = east_m - c[0], north_m - c[1]
+        r2 = de * de + dn * dn
+        return (de * vel_n_mps - dn * vel_e_mps) / r2 if r2 > 0.0 else 0.0
 
     # --- first process: keep the table updated as messages arrive ---
     def receive(self, msg: Message, now_s: float) -> None:
@@ -99,14 +136,21 @@ class FormationNode:
             if row is None or msg.stamp_s < row.stamp_s:
                 return  # not a registered neighbour, or older than what we hold (reordered)
             row.theta_rad, row.stamp_s, row.received_s = msg.theta_rad, msg.stamp_s, now_s
+            row.rate_radps = msg.rate_radps
         elif msg.kind is Kind.JOIN:
-            # the sender's offset is theta_src - theta_self; ours is the opposite
-            self.table[msg.src] = NeighbourEntry(-msg.offset_rad)
+            # the sender's offset is theta_src - theta_self; ours is the opposite. A repeated JOIN
+            # (its first one arrived, our answer was lost) keeps the row it already has.
+            row = self.table.get(msg.src)
+            if row is None:
+                self.table[msg.src] = NeighbourEntry(-msg.offset_rad)
+            else:
+                row.offset_rad = -msg.offset_rad
             if msg.src not in self.neighbour_ids:
                 self.neighbour_ids = tuple(sorted((*self.neighbour_ids, msg.src)))
-                self._offsets[msg.src] = -msg.offset_rad
+            self._offsets[msg.src] = -msg.offset_rad
         elif msg.kind is Kind.LEAVE:
             self.table.pop(msg.src, None)
+            self._joining.discard(msg.src)
             if msg.src in self.neighbour_ids:
                 self.neighbour_ids = tuple(j for j in self.neighbour_ids if j != msg.src)
                 self._offsets.pop(msg.src, None)
@@ -119,30 +163,49 @@ class FormationNode:
     # --- second process: the periodic task of Algorithm 1 ---
     def periodic(self, now_s: float, own: OwnSense) -> TaskOutput:
         st = self.settings
-        theta_i = math.atan2(own.north_m - st.center_en_m[1], own.east_m - st.center_en_m[0])
+        joins = self._pending_joins(now_s)
+        if not now_s - own.fix_time_s <= st.timeout_s:  # no fix, or too old: no phase of our own to compare
+            self.u_r_m = 0.0
+            return TaskOutput(0.0, st.radius_m, 0, joins)
+        theta_i = self.phase_of(own.east_m, own.north_m)
         self.theta_rad = theta_i
-        # nominal orbital rate: theta decreases when circling clockwise
-        rate = -st.direction * own.airspeed_mps / st.radius_m
-        theta_now = theta_i + rate * (now_s - own.fix_time_s) if st.predict_phase else theta_i
+        rate_i = self.phase_rate_of(own.east_m, own.north_m, own.vel_e_mps, own.vel_n_mps)
+        still_air = -st.direction * own.airspeed_mps / st.radius_m  # theta decreases when circling clockwise
+        sender = st.phase_rate == "sender"
+        theta_now = theta_i
+        if st.predict_phase:
+            theta_now += (rate_i if sender else still_air) * (now_s - own.fix_time_s)
         total, used = 0.0, 0
         for j in self.fresh(now_s):
             row = self.table[j]
             theta_j = row.theta_rad
             if st.predict_phase:
-                theta_j += rate * (now_s - row.stamp_s)
+                theta_j += (row.rate_radps if sender else still_air) * (now_s - row.stamp_s)
             total += _wrap(theta_now - theta_j - row.offset_rad)
             used += 1
         u = -st.direction * st.gain_m_per_rad * total
         u = min(max(u, -st.max_radius_change_m), st.max_radius_change_m)
         self.u_r_m = u
-        out = TaskOutput(u, st.radius_m + u, used)
+        out = TaskOutput(u, st.radius_m + u, used, joins)
         if own.fix or not st.send_requires_fix:
-            out.outbox = [Message(self.id, j, Kind.THETA, own.fix_time_s, theta_i) for j in self.neighbour_ids]
+            on_air = quantise(theta_i, st.phase_quantum_rad)
+            out.outbox += [Message(self.id, j, Kind.THETA, own.fix_time_s, on_air, rate_radps=rate_i)
+                           for j in self.neighbour_ids]
         return out
 
     def join_messages(self, now_s: float) -> list[Message]:
-        """Ask each configured neighbour to (re-)register this aircraft."""
+        """Ask each configured neighbour to (re-)register this aircraft; the periodic task repeats the
+        request to each neighbour until a phase from it arrives (the neighbour's answer)."""
+        self._joining = set(self.neighbour_ids)
+        self._join_since_s = now_s
         return [Message(self.id, j, Kind.JOIN, now_s, offset_rad=self._offsets[j]) for j in self.neighbour_ids]
 
+    def _pending_joins(self, now_s: float) -> list[Message]:
+        heard = {j for j in self._joining if j in self.table and self.table[j].received_s >= self._join_since_s}
+        self._joining -= heard
+        return [Message(self.id, j, Kind.JOIN, now_s, offset_rad=self._offsets[j])
+                for j in sorted(self._joining) if j in self._offsets]
+
     def leave_messages(self, now_s: float) -> list[Message]:
+        self._joining.clear()
         return [Message(self.id, j, Kind.LEAVE, now_s) for j in self.neighbour_ids]

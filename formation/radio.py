@@ -5,6 +5,10 @@ formation nodes. It is part of the world, not of an aircraft, so it may look at 
 (for the range). Time is in integer ticks of the run; a message sent at tick k with delay d is
 delivered at the first tick >= k + d / dt, and never in the tick it was sent.
 
+Every directed link has its own generator, spawned from the run's seed by (stream, src, dst), and each
+message on it draws the same three numbers (channel state, loss, jitter) whatever happens to it: the
+1->2 link's drops do not change when an aircraft, a link or a fault is added elsewhere.
+
 Defaults (``RadioSettings()``) are for the paper's XBee Pro S1 (IEEE 802.15.4, 250 kbit/s air rate,
 datasheet outdoor line-of-sight range 1.6 km, behind a 57.6 kbaud serial link in Paparazzi):
 20 ms latency with 10 ms jitter for a ~30 byte frame, 2 % loss, 1 km usable range, and 50 messages/s
@@ -60,11 +64,17 @@ class LinkStats:
     dropped_down: int = 0  # link cut by a fault
 
 
+def link_rng(seed: int, stream: int, src: int, dst: int) -> np.random.Generator:
+    """The generator of the directed link src -> dst."""
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(stream, src, dst)))
+
+
 class Radio:
-    def __init__(self, settings: RadioSettings, dt_s: float, rng: np.random.Generator) -> None:
+    def __init__(self, settings: RadioSettings, dt_s: float, seed: int, stream: int = 1) -> None:
         self.s = settings
         self.dt_s = dt_s
-        self.rng = rng
+        self.seed, self.stream = int(seed), int(stream)
+        self._rngs: dict[tuple[int, int], np.random.Generator] = {}
         self.links: dict[tuple[int, int], LinkStats] = {}
         self._queue: list[tuple[int, int, Message]] = []
         self._seq = 0
@@ -92,22 +102,24 @@ class Radio:
         self._tokens[src] = tokens
         return False
 
-    def _lost(self, link: tuple[int, int]) -> bool:
+    def _lost(self, link: tuple[int, int], u_state: float, u_loss: float) -> bool:
         b = self.s.burst
         if b is None:
-            return self.rng.random() < self.s.loss
+            return u_loss < self.s.loss
         bad = self._bad.get(link, False)
         # the channel state moves once per message on the link, then decides this message
-        bad = (self.rng.random() >= b.p_exit) if bad else (self.rng.random() < b.p_enter)
+        bad = (u_state >= b.p_exit) if bad else (u_state < b.p_enter)
         self._bad[link] = bad
-        return self.rng.random() < (b.loss_bad if bad else self.s.loss)
+        return u_loss < (b.loss_bad if bad else self.s.loss)
 
     def send(self, msg: Message, tick: int, distance_m: float) -> None:
         link = (msg.src, msg.dst)
         st = self.links.get(link)
         if st is None:
             st = self.links[link] = LinkStats()
+            self._rngs[link] = link_rng(self.seed, self.stream, *link)
         st.sent += 1
+        u_state, u_loss, u_jitter = self._rngs[link].random(3).tolist()
         if not self._take_token(msg.src, tick):
             st.dropped_rate += 1
             return
@@ -117,10 +129,10 @@ class Radio:
         if distance_m > self.s.range_m:
             st.dropped_range += 1
             return
-        if self._lost(link):
+        if self._lost(link, u_state, u_loss):
             st.dropped += 1
             return
-        delay = self.s.latency_s + (self.s.jitter_s * self.rng.random() if self.s.jitter_s > 0 else 0.0)
+        delay = self.s.latency_s + self.s.jitter_s * u_jitter
         due = max(tick + 1, tick + math.ceil(delay / self.dt_s - 1e-9))
         self._seq += 1
         heapq.heappush(self._queue, (due, self._seq, msg))

@@ -22,8 +22,10 @@ SETTINGS = NodeSettings(center_en_m=(0.0, 0.0), radius_m=30.0, direction=1, gain
                         max_radius_change_m=10.0, timeout_s=2.0, predict_phase=False)
 
 
-def own_at(theta, t=0.0, fix=True):
-    return OwnSense(30 * math.cos(theta), 30 * math.sin(theta), t, fix, 11.0)
+def own_at(theta, t=0.0, fix=True, rate=-11.0 / 30.0):
+    """On the 30 m circle at phase theta, moving at phase rate `rate` (clockwise at 11 m/s by default)."""
+    e, n = 30 * math.cos(theta), 30 * math.sin(theta)
+    return OwnSense(e, n, t, fix, 11.0, -rate * n, rate * e)
 
 
 def theta_msg(src, dst, theta, t):
@@ -93,14 +95,52 @@ def test_join_and_leave():
     assert {m.dst for m in a.periodic(7.5, own_at(0.0, 7.5)).outbox} == {2}
 
 
-def test_phase_prediction_removes_the_staleness_bias():
-    """A neighbour's phase measured 0.5 s ago is advanced at the nominal orbital rate -s V / R."""
-    st = NodeSettings(**{**SETTINGS.__dict__, "predict_phase": True})
+@pytest.mark.parametrize("mode", ["sender", "still_air"])
+def test_phase_prediction_removes_the_staleness_bias(mode):
+    """A neighbour's phase measured 0.5 s ago, and our own from a fix 0.2 s old, are advanced to the task
+    time: at the rate the sender put in its message, or at the still-air rate -s V / R."""
+    st = NodeSettings(**{**SETTINGS.__dict__, "predict_phase": True, "phase_rate": mode})
     node = FormationNode(1, st, {2: 0.0})
     rate = -1 * 11.0 / 30.0
-    # neighbour exactly in phase with us, but its message is 0.5 s old
-    node.receive(theta_msg(2, 1, 0.3 - rate * 0.5, 0.0), 0.2)
-    assert node.periodic(0.5, own_at(0.3, 0.5)).u_r_m == pytest.approx(0.0, abs=1e-12)
+    # neighbour exactly in phase with us at 0.5 s, its message measured at 0.0, our fix at 0.3
+    node.receive(Message(2, 1, Kind.THETA, 0.0, 0.3 - rate * 0.5, rate_radps=rate), 0.2)
+    own = own_at(0.3 - rate * 0.2, 0.3)
+    assert node.periodic(0.5, own).u_r_m == pytest.approx(0.0, abs=1e-12)
+    # the printed algorithm (no prediction) sees the neighbour behind by rate x (0.5 - 0.2) s of extra age
+    plain = FormationNode(1, SETTINGS, {2: 0.0})
+    plain.receive(Message(2, 1, Kind.THETA, 0.0, 0.3 - rate * 0.5, rate_radps=rate), 0.2)
+    assert plain.periodic(0.5, own).u_r_m == pytest.approx(-10.0 * (-rate * 0.2 + rate * 0.5), abs=1e-12)
+
+
+def test_sender_rate_follows_the_sender_not_the_still_air_rate():
+    """In wind a neighbour's phase rate differs from V / R: the sender-rate prediction uses what it sent."""
+    rate_j = -0.5  # the neighbour is downwind, faster than 11 / 30
+    msg = Message(2, 1, Kind.THETA, 0.0, 0.3, rate_radps=rate_j)
+    own = own_at(0.3 + rate_j * 0.5, 0.5)
+    sender = FormationNode(1, NodeSettings(**{**SETTINGS.__dict__, "predict_phase": True}), {2: 0.0})
+    sender.receive(msg, 0.1)
+    assert sender.periodic(0.5, own).u_r_m == pytest.approx(0.0, abs=1e-12)
+    still = FormationNode(1, NodeSettings(**{**SETTINGS.__dict__, "predict_phase": True, "phase_rate": "still_air"}),
+                          {2: 0.0})
+    still.receive(msg, 0.1)
+    assert still.periodic(0.5, own).u_r_m == pytest.approx(-10.0 * (rate_j - (-11.0 / 30.0)) * 0.5, abs=1e-12)
+
+
+def test_theta_goes_on_the_air_in_tenths_of_a_degree():
+    st = NodeSettings(**{**SETTINGS.__dict__, "phase_quantum_rad": math.radians(0.1)})
+    out = FormationNode(1, st, {2: 0.0}).periodic(0.0, own_at(math.radians(12.34567)))
+    deg10 = math.degrees(out.outbox[0].theta_rad) * 10
+    assert deg10 == pytest.approx(123.0, abs=1e-9)  # an int16 of tenths: 12.3 degrees
+    exact = FormationNode(1, SETTINGS, {2: 0.0}).periodic(0.0, own_at(math.radians(12.34567)))
+    assert exact.outbox[0].theta_rad == pytest.approx(math.radians(12.34567), abs=1e-12)
+
+
+def test_node_stops_using_its_own_phase_once_its_fix_is_too_old():
+    node = FormationNode(1, SETTINGS, {2: 0.0})
+    node.receive(theta_msg(2, 1, 0.5, 9.9), 10.0)
+    assert node.periodic(10.0, own_at(0.0, 8.0, fix=False)).u_r_m != 0.0  # 2.0 s old: still used
+    out = node.periodic(10.0, own_at(0.0, 7.9, fix=False))
+    assert out.u_r_m == 0.0 and out.used == 0 and out.outbox == []
 
 
 def test_formation_modules_import_no_model_or_runner():
@@ -114,7 +154,7 @@ def test_formation_modules_import_no_model_or_runner():
 # --- the radio ---------------------------------------------------------------------------------
 
 def _blast(settings, n=40000, dt=0.01, every=1):
-    radio = Radio(settings, dt, np.random.default_rng(5))
+    radio = Radio(settings, dt, 5)
     delays = []
     sent_at = {}
     for k in range(n):
@@ -147,7 +187,7 @@ def test_loss_and_latency_match_their_settings():
 def test_gilbert_elliott_bursts():
     b = BurstSettings(p_enter=0.05, p_exit=0.25, loss_bad=1.0)
     s = RadioSettings(latency_s=0.0, jitter_s=0.0, loss=0.0, burst=b, max_rate_hz=1e6)
-    radio = Radio(s, 0.01, np.random.default_rng(9))
+    radio = Radio(s, 0.01, 9)
     lost = []
     for k in range(200000):
         before = radio.links.get((1, 2)).dropped if (1, 2) in radio.links else 0
@@ -163,8 +203,7 @@ def test_gilbert_elliott_bursts():
 
 
 def test_range_rate_and_link_down():
-    radio = Radio(RadioSettings(latency_s=0.0, jitter_s=0.0, loss=0.0, range_m=500.0, max_rate_hz=10.0), 0.1,
-                  np.random.default_rng(0))
+    radio = Radio(RadioSettings(latency_s=0.0, jitter_s=0.0, loss=0.0, range_m=500.0, max_rate_hz=10.0), 0.1, 0)
     radio.send(theta_msg(1, 2, 0.0, 0.0), 0, 600.0)
     assert radio.links[(1, 2)].dropped_range == 1
     for i in range(15):  # a burst beyond the bucket (10 deep)
@@ -179,7 +218,7 @@ def test_range_rate_and_link_down():
 
 
 def test_gps_rate_latency_noise_and_outage():
-    gps = Gps(GpsSettings(rate_hz=4.0, noise_m=0.0, latency_s=0.1), 2, 0.02, np.random.default_rng(0))
+    gps = Gps(GpsSettings(rate_hz=4.0, noise_m=0.0, latency_s=0.1), 2, 0.02, [np.random.default_rng(k) for k in range(2)])
     seen = []
     for k in range(0, 1000):
         gps.update(k, [k * 1.0, 0.0], [0.0, 0.0], [0.0, 0.0], [True, k < 30])
@@ -194,7 +233,8 @@ def test_gps_rate_latency_noise_and_outage():
     np.testing.assert_allclose(stamps[:5], np.array([0, 13, 25, 38, 50]) * 0.02)
     np.testing.assert_allclose(stamps, np.ceil(np.arange(len(stamps)) * 12.5) * 0.02)
     assert not gps.fix[1] and gps.fix_time_s[1] == pytest.approx(25 * 0.02)  # kept its last fix in the outage
-    noisy = Gps(GpsSettings(rate_hz=50.0, noise_m=0.5, latency_s=0.0), 5000, 0.02, np.random.default_rng(1))
+    noisy = Gps(GpsSettings(rate_hz=50.0, noise_m=0.5, latency_s=0.0), 5000, 0.02,
+                [np.random.default_rng(k) for k in range(5000)])
     noisy.update(0, np.zeros(5000), np.zeros(5000), np.zeros(5000), np.ones(5000, bool))
     assert noisy.east_m.std() == pytest.approx(0.5, rel=0.05)
 
@@ -220,7 +260,8 @@ def test_ideal_radio_matches_the_matrix_form():
 
     What remains is the one tick a message takes (phases one tick old, advanced at the nominal rate).
     """
-    ideal = dict(formation__period_s=0.02, guidance__rate_hz=50.0, network={"latency_s": 0.0, "jitter_s": 0.0, "loss": 0.0, "max_rate_hz": 1000.0},
+    ideal = dict(formation__period_s=0.02, formation__task_offset="aligned", formation__phase_quantum_deg=0.0,
+                 guidance__rate_hz=50.0, network={"latency_s": 0.0, "jitter_s": 0.0, "loss": 0.0, "max_rate_hz": 1000.0},
                  gps={"rate_hz": 50.0, "noise_m": 0.0, "latency_s": 0.0, "velocity_noise_mps": 0.0})
     dist = simulate(_cfg(formation__mode="distributed", **ideal)).dataset
     mat = simulate(_cfg(formation__mode="matrix", **ideal)).dataset

@@ -30,8 +30,11 @@ RADIUS_ERROR_M = {"matrix": 0.1, "distributed": 1.0}
 @pytest.mark.parametrize("direction", ["cw", "ccw"])
 def test_paper_scenarios_converge_inside_the_area(tmp_path, name, direction, mode):
     out = tmp_path / "run"
+    # the matrix form is the oracle: true phases, and true navigation (its radius is then exact)
+    nav = "truth" if mode == "matrix" else "gps"
     code = main(["run", str(CONFIGS / f"{name}.yaml"), "--out", str(out), "--quiet", "--no-plots",
-                 "--set", f"trajectory.direction={direction}", "--set", f"formation.mode={mode}"])
+                 "--set", f"trajectory.direction={direction}", "--set", f"formation.mode={mode}",
+                 "--set", f"sensors.navigation={nav}"])
     assert code == 0
     s = json.loads((out / "summary.json").read_text())
     assert s["status"] == "ok"
@@ -84,6 +87,7 @@ def _base(direction, gain, engage=0.0, duration=150.0, period=0.02):
         "name": "linear", "duration_s": duration, "dt_s": 0.02, "log_dt_s": 0.1,
         "trajectory": {"radius_m": 30.0, "direction": direction},
         "guidance": {"ke": 1e-3, "kd": 1.0, "max_bank_deg": 40},
+        "sensors": {"navigation": "truth"},  # the law's linearisation, on ideal navigation (no GPS noise)
         "formation": {"mode": "matrix", "engage_s": engage, "gain_m_per_rad": gain, "max_radius_change_m": 20.0, "period_s": period,
                       "graph": {"edges": [[1, 2], [2, 3]]}},
         "aircraft": [on_circle(1, 0.3, 30.0, direction, alt_m=40), on_circle(2, 0.0, 30.0, direction, alt_m=50),
