@@ -87,8 +87,10 @@ def study_metrics(ds: xr.Dataset) -> dict:
         "wind_speed_mps": float(cfg["wind"]["speed_mps"]),
         "turbulence": None if cfg["wind"].get("turbulence") is None else cfg["wind"]["turbulence"]["severity"],
         "convergence_time_s": s["convergence_time_s"],
+        # as convergence_time_s: none for a run that stopped early or has no edge left (summary.json says why)
         "convergence_time_2tol_s": convergence_time(t, ds.edge_error_rad.values[:, live], s["convergence_reference_s"],
-                                                    2.0 * s["convergence_tol_rad"]),
+                                                    2.0 * s["convergence_tol_rad"])
+        if s["status"] == "ok" and live else None,
         "final_phase_error_max_rad": s["final_phase_error_max_rad"],
         "phase_error_band_rad": _peak(phase_err),
         "radius_error_band_m": _peak(radius_err),

@@ -435,7 +435,8 @@ def _x_key(keys: list[str], rows: list[dict]) -> str | None:
 def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",), title: str | None = None):
     """Each metric against the swept axis: every seed a point, the mean a line; kinematic beside 6-DOF
     (small horizontal offsets so the spreads do not hide each other). A run that never converged is
-    drawn as an open marker on the top edge."""
+    drawn as an open marker on the top edge; a run that failed (status not ok: stopped early, or an
+    error) as a red cross on the bottom edge, never among the points nor in the mean."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -456,14 +457,21 @@ def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",
         ax.set_visible(False)
     for ax, metric in zip(axes.flat, metrics):
         label, scale = PLOT_METRICS[metric]
-        finite = [r[metric] * scale for r in rows if isinstance(r.get(metric), (int, float))]
+        finite = [r[metric] * scale for r in rows if isinstance(r.get(metric), (int, float)) and r.get("status") == "ok"]
         top = (max(finite) if finite else 1.0) * 1.15 or 1.0
+        bottom = min(0.0, min(finite)) if finite else 0.0
         for j, model in enumerate(models):
             offset = (j - (len(models) - 1) / 2) * 0.04 * span
             colour = MODEL_COLOURS.get(model, "tab:blue")
             means_x, means_y = [], []
             for x in xs:
-                vals = [r.get(metric) for r in rows if r[x_key] == x and (model is None or r.get("model") == model)]
+                here = [r for r in rows if r[x_key] == x and (model is None or r.get("model") == model)]
+                failed = sum(1 for r in here if r.get("status") != "ok")
+                if failed:
+                    ax.plot([x + offset], [bottom], "x", color="tab:red", ms=8, mew=2, clip_on=False)
+                    ax.annotate(f"{failed} failed", (x + offset, bottom), textcoords="offset points", xytext=(4, 4),
+                                fontsize=7, color="tab:red")
+                vals = [r.get(metric) for r in here if r.get("status") == "ok"]
                 got = [v * scale for v in vals if isinstance(v, (int, float)) and not isinstance(v, bool)]
                 ax.plot([x + offset] * len(got), got, "o", color=colour, ms=5, alpha=0.7)
                 missing = len(vals) - len(got)
@@ -479,7 +487,7 @@ def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",
         ax.set_xlabel(x_key.replace("wind.speed_mps", "steady wind (m/s)"))
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    axes[0][0].legend(fontsize=8, title="points: seeds; line: mean\nopen at the top: never converged", title_fontsize=7)
+    axes[0][0].legend(fontsize=8, title="points: seeds; line: mean\nopen at the top: never converged\nred cross: failed runs", title_fontsize=7)
     if title:
         fig.suptitle(title)
     fig.tight_layout()

@@ -333,3 +333,241 @@ def test_same_seed_same_output_other_seed_other_output():
     assert a.attrs["messages_json"] == b.attrs["messages_json"]
     c = simulate(cfg.model_copy(update={"seed": 7})).dataset
     assert not np.array_equal(a.east_m.values, c.east_m.values)
+
+
+# --- own clocks, on-board information only (issue 9) ---------------------------------------------
+
+def _five_tree(**changes):
+    extra = [{"id": 4, "east_m": -40.0, "north_m": -40.0, "alt_m": 70.0, "course_deg": 30.0, "airspeed_mps": 11.0},
+             {"id": 5, "east_m": 60.0, "north_m": 10.0, "alt_m": 80.0, "course_deg": 180.0, "airspeed_mps": 11.0}]
+    graph = {"edges": [[1, 2], [2, 3], [2, 4], [4, 5]], "desired_phase_deg": [0.0, 0.0, 0.0, 0.0]}
+    return _cfg(aircraft=IMAV["aircraft"] + extra, formation__graph=graph, **changes)
+
+
+def test_task_offsets_are_drawn_per_aircraft_in_one_period():
+    from experiments.formation_backends import TaskClock
+
+    rnd, three = TaskClock(_five_tree()), TaskClock(_cfg())
+    per = rnd.per
+    assert np.all((rnd.offset_ticks >= 0) & (rnd.offset_ticks < per)) and np.ptp(rnd.offset_ticks) > 0
+    np.testing.assert_array_equal(rnd.offset_ticks[:3], three.offset_ticks)  # by id: a fleet change moves nobody
+    t0 = rnd.engage_tick
+    np.testing.assert_array_equal(rnd.ticks(0, t0 + 200)[:3], t0 + np.ceil(rnd.offset_ticks[0] - 1e-6) + np.arange(3) * per)
+    aligned = TaskClock(_five_tree(formation__task_offset="aligned"))
+    assert np.all(aligned.next_tick == t0)
+    drift = TaskClock(_cfg(formation__clock_drift_ppm=1e4, formation__task_offset="aligned"))
+    assert np.all(np.abs(drift.drift) <= 1e-2) and np.ptp(drift.drift) > 0
+    # 1 % fast or slow: after 1000 periods the tasks have slipped by drift x 1000 periods
+    slip = np.array([drift.ticks(k, t0 + 26000)[1000] - t0 for k in range(3)]) - 1000 * per
+    np.testing.assert_allclose(slip, -1000 * per * drift.drift / (1 + drift.drift), atol=1.0)
+
+
+def test_messages_carry_the_gps_time_of_their_fix():
+    cfg = _cfg(duration_s=30.0)
+    from experiments.formation_backends import DistributedFormation, build_gps
+
+    gps = build_gps(cfg)
+    form = DistributedFormation(cfg, gps)
+    sent = []
+    form._send = lambda messages, tick: sent.extend((tick, m) for m in messages)
+    from experiments.vehicles import build_vehicles
+    fleet = build_vehicles(cfg)
+    for k in range(cfg.ticks(25.0)):
+        st = fleet.state()
+        gps.update(k, st.east_m, st.north_m, st.up_m, form.gps_ok, st.vel_e_mps, st.vel_n_mps)
+        form.update(k, st)
+        fleet.step(np.zeros(3), None, None)
+    fix_times = set(np.round(gps.fix_ticks(cfg.ticks(25.0)) * cfg.step_s, 9))
+    assert sent and all(round(m.stamp_s, 9) in fix_times for _, m in sent)
+    ages = [tick * cfg.step_s - m.stamp_s for tick, m in sent]
+    assert min(ages) >= cfg.gps.latency_s - 1e-9 and max(ages) <= 0.25 + cfg.gps.latency_s + 1e-9
+    # the tasks of the three aircraft fall on different ticks (random offsets)
+    assert len({tick % form.clock.per for tick, _ in sent}) == 3
+
+
+def test_each_aircraft_and_link_draws_its_own_numbers():
+    """Aircraft 1's GPS noise and the 1->2 link's drops are bit-identical with and without a fourth
+    aircraft (with its own edge and traffic) and an unrelated fault."""
+    from experiments.formation_backends import DistributedFormation, build_gps
+
+    base = _cfg()
+    extra = {"id": 4, "east_m": 50.0, "north_m": 50.0, "alt_m": 90.0, "course_deg": 0.0, "airspeed_mps": 11.0}
+    more = _cfg(aircraft=IMAV["aircraft"] + [extra],
+                formation__graph={"edges": [[1, 2], [2, 3], [3, 4]], "desired_phase_deg": [0.0, 0.0, 0.0]},
+                faults=[{"kind": "gps_outage", "aircraft": 4, "start_s": 1.0, "end_s": 2.0},
+                        {"kind": "link_down", "aircraft": [3, 4], "start_s": 0.5}])
+    fixes = []
+    for cfg in (base, more):
+        gps = build_gps(cfg)
+        n = len(cfg.aircraft)
+        row = []
+        for k in range(200):
+            gps.update(k, np.zeros(n), np.zeros(n), np.zeros(n), np.ones(n, bool), np.zeros(n), np.zeros(n))
+            row.append((gps.east_m[0], gps.north_m[0], gps.vel_e_mps[0], gps.vel_n_mps[0]))
+        fixes.append(np.array(row))
+    assert np.all(np.isfinite(fixes[0][-1])) and np.std(fixes[0][-100:, 0]) > 0.1
+    np.testing.assert_array_equal(fixes[0], fixes[1])
+    # the radio: the same messages on 1 -> 2, with other traffic interleaved in one run only
+    delivered = []
+    for cfg, others in ((base, False), (more, True)):
+        radio = DistributedFormation(cfg, build_gps(cfg)).radio
+        got = []
+        for k in range(3000):
+            if others:
+                radio.send(theta_msg(3, 4, 0.0, k), k, 10.0)
+                radio.send(theta_msg(2, 1, 0.0, k), k, 10.0)
+            if k % 25 == 0:
+                radio.send(theta_msg(1, 2, 0.0, k * 0.02), k, 10.0)
+            got += [(k, m.stamp_s) for m in radio.deliver(k) if (m.src, m.dst) == (1, 2)]
+        delivered.append(got)
+    assert 0 < len(delivered[0]) < 120  # some lost (2 %), some jittered
+    assert delivered[0] == delivered[1]
+
+
+def test_gps_outage_propagates_the_last_fix_with_its_velocity():
+    gps = Gps(GpsSettings(rate_hz=4.0, noise_m=0.0, latency_s=0.0, velocity_noise_mps=0.0), 1, 0.02,
+              [np.random.default_rng(0)])
+    V, R = 11.0, 30.0
+    w = -V / R  # clockwise on the circle
+    for k in range(200):
+        t = k * 0.02
+        th = w * t
+        gps.update(k, [R * math.cos(th)], [R * math.sin(th)], [0.0], [k < 100],
+                   [-R * w * math.sin(th)], [R * w * math.cos(th)])
+    t_fix = gps.fix_time_s[0]
+    assert not gps.fix[0] and t_fix < 2.0
+    # 1.5 s into the outage the estimate has kept turning with the last two fixes' course rate: still on the circle
+    e, n, ve, vn = gps.dead_reckoned(t_fix + 1.5)
+    th = w * (t_fix + 1.5)
+    assert math.hypot(e[0] - R * math.cos(th), n[0] - R * math.sin(th)) < 0.05
+    assert math.hypot(ve[0], vn[0]) == pytest.approx(V, rel=1e-9)
+    # and it moves: the position is not frozen at the last fix
+    assert math.hypot(e[0] - gps.east_m[0], n[0] - gps.north_m[0]) > 15.0
+
+
+def test_navigation_defaults_to_gps_and_truth_stays_an_option():
+    assert _cfg().sensors.navigation == "gps"
+    a = simulate(_cfg(duration_s=30.0)).dataset
+    b = simulate(_cfg(duration_s=30.0, sensors={"navigation": "truth"})).dataset
+    assert not np.array_equal(a.east_m.values, b.east_m.values)  # (both fly their circles: tests/test_scenarios.py)
+
+
+# --- the staleness bias, predicted -------------------------------------------------------------
+
+def test_staleness_equilibrium_of_an_aligned_chain_is_analytic():
+    """Three aircraft in a chain, every age a and own age g: z = (omega (a - g) / 3) (1, -1)."""
+    from formation.staleness import equilibrium_edge_errors
+
+    w, a, g = -11.0 / 30.0, 0.52, 0.2
+    b = np.array([w * (a - g), 2 * w * (a - g), w * (a - g)])
+    z = equilibrium_edge_errors([(0, 1), (1, 2)], 3, [0.0, 0.0], b)
+    np.testing.assert_allclose(z, [w * (a - g) / 3, -w * (a - g) / 3], atol=1e-12)
+    # the desired offsets pass through on a tree
+    z = equilibrium_edge_errors([(0, 1), (1, 2)], 3, [0.5, -1.0], b)
+    np.testing.assert_allclose(z, [w * (a - g) / 3, -w * (a - g) / 3], atol=1e-12)
+
+
+@pytest.mark.parametrize("fleet", ["imav2017", "tree5"])
+def test_predicted_staleness_bias_matches_the_printed_algorithm(fleet):
+    """predict_phase false, over three offset draws: the measured steady bias (mean edge error over the
+    last third after engage) is the linear equilibrium for the run's own ages. Noise-free GPS and a
+    lossless radio (jitter and latency kept): a lost message or GPS noise adds a zero-mean wander of a few
+    mrad to the mean of one window, not a bias."""
+    from experiments.metrics import summarize
+
+    changes = dict(formation__predict_phase=False, gps={"noise_m": 0.0, "velocity_noise_mps": 0.0},
+                   network={"loss": 0.0, "latency_s": 0.05, "jitter_s": 0.05})
+    biases = []
+    for seed in (1, 2, 3):
+        cfg = (_five_tree if fleet == "tree5" else _cfg)(seed=seed, **changes)
+        s = summarize(simulate(cfg).dataset, cfg.formation.max_radius_change_m, cfg.formation.gain_m_per_rad)
+        meas, pred = np.array(s["steady_phase_bias_rad"]), np.array(s["predicted_phase_bias_rad"])
+        assert np.all(np.abs(meas - pred) <= np.maximum(0.2 * np.abs(pred), 0.005)), (seed, meas, pred)
+        biases.append(pred)
+    biases = np.array(biases)
+    assert np.max(np.abs(biases)) > 0.05  # a bias worth predicting
+    assert np.ptp(biases, axis=0).max() > 0.02  # and it depends on the offsets drawn
+
+
+def test_predicted_bias_is_zero_with_the_sender_rate_prediction():
+    from experiments.metrics import summarize
+
+    cfg = _cfg(gps={"noise_m": 0.0, "velocity_noise_mps": 0.0}, network={"loss": 0.0})
+    s = summarize(simulate(cfg).dataset, 10.0, 10.0)
+    assert np.allclose(s["predicted_phase_bias_rad"], 0.0)
+    assert np.max(np.abs(s["steady_phase_bias_rad"])) < 0.003  # the 0.1 degree quantum and the guidance
+
+
+# --- JOIN until heard ----------------------------------------------------------------------------
+
+def test_join_is_repeated_until_the_neighbour_answers():
+    a = FormationNode(1, SETTINGS, {2: 0.0})
+    b = FormationNode(2, SETTINGS, {1: 0.0})
+    for m in a.leave_messages(1.0):
+        b.receive(m, 1.0)
+    assert 1 not in b.table
+    a.join_messages(2.0)  # lost on the air
+    out = a.periodic(2.5, own_at(0.0, 2.5))
+    joins = [m for m in out.outbox if m.kind is Kind.JOIN]
+    assert [m.dst for m in joins] == [2]
+    b.receive(joins[0], 2.6)
+    answer = [m for m in b.periodic(3.0, own_at(0.1, 3.0)).outbox if m.dst == 1]
+    assert answer and answer[0].kind is Kind.THETA
+    a.receive(answer[0], 3.1)
+    assert not [m for m in a.periodic(3.5, own_at(0.0, 3.5)).outbox if m.kind is Kind.JOIN]
+
+
+@pytest.mark.parametrize("loss", ["bernoulli", "bursty"])
+def test_announced_leave_and_rejoin_reconverge_under_40_percent_loss(loss):
+    """Ten seeds: the JOIN after an announced leave is lost 40 % of the time; every seed comes back."""
+    from experiments.metrics import summarize
+
+    net = {"latency_s": 0.05, "jitter_s": 0.02, "loss": 0.4} if loss == "bernoulli" else \
+        {"latency_s": 0.05, "jitter_s": 0.02, "loss": 0.1, "burst": {"p_enter": 0.2, "p_exit": 0.4, "loss_bad": 1.0}}
+    fault = {"kind": "leave", "aircraft": 3, "start_s": 45.0, "end_s": 60.0, "announce": True,
+             "hold_center_en_m": [0.0, 62.0], "hold_radius_m": 30.0}
+    for seed in range(10):
+        cfg = _cfg(seed=seed, duration_s=120.0, network=net, faults=[fault])
+        assert 0.38 < RadioSettings(loss=cfg.network.loss, burst=None if loss == "bernoulli" else
+                                    BurstSettings(**cfg.network.burst.model_dump())).mean_loss() < 0.42
+        ds = simulate(cfg).dataset
+        s = summarize(ds, 10.0, 10.0)
+        t = ds.time.values
+        # aircraft 2 registered 3 again: it hears both neighbours most of the time (40 % loss times some out)
+        assert np.mean(ds.table_size.values[t > 70.0, 1] == 2) > 0.6, seed
+        assert np.mean(ds.table_size.values[t > 70.0, 2] == 1) > 0.6, seed
+        assert s["convergence_time_s"] is not None and s["convergence_time_s"] <= 60.0, (seed, s["convergence_note"])
+        assert s["convergence_reference_s"] == pytest.approx(60.0)
+
+
+# --- metrics that cannot flatter -----------------------------------------------------------------
+
+def test_a_run_that_stopped_early_gets_no_convergence_time():
+    from experiments.metrics import summarize
+
+    ds = simulate(_cfg(duration_s=90.0)).dataset
+    ok = summarize(ds, 10.0, 10.0)
+    assert ok["convergence_time_s"] is not None and ok["convergence_note"] is None
+    ds.attrs["status"] = "ground strike: aircraft 2 at t=90.00 s"
+    s = summarize(ds, 10.0, 10.0)
+    assert s["convergence_time_s"] is None and "stopped early" in s["convergence_note"]
+
+
+def test_no_edge_among_the_aircraft_present_is_null_not_zero():
+    """Aircraft 2, the middle of the chain, leaves for good: 1 and 3 have no edge between them."""
+    from experiments.metrics import summarize
+
+    cfg = _cfg(duration_s=60.0, faults=[{"kind": "leave", "aircraft": 2, "start_s": 40.0}])
+    s = summarize(simulate(cfg).dataset, 10.0, 10.0)
+    assert s["aircraft_present_at_end"] == [1, 3]
+    assert s["convergence_time_s"] is None and "no edge" in s["convergence_note"]
+    assert s["final_phase_error_max_rad"] is None
+    # nothing to be synchronised with after 40 s: 1 and 3 count only the time before (at most 20 s)
+    for a in ("1", "3"):
+        assert s["time_in_formation_s"][a] == pytest.approx(40.1, abs=0.2)
+        assert s["time_synchronised_s"][a] <= 20.0 + 1e-9
+
+
+def test_matrix_mode_logs_no_table_size():
+    ds = simulate(_cfg(duration_s=30.0, formation__mode="matrix")).dataset
+    assert np.all(np.isnan(ds.table_size.values))

@@ -167,3 +167,22 @@ def test_dask_address_must_be_a_url(tmp_path, capsys):
     path = _sweep_file(tmp_path, {"seed": [1]})
     assert main(["sweep", str(path), "--out", str(tmp_path / "o"), "--dask", "somewhere"]) == 2
     assert "--dask" in capsys.readouterr().err
+
+
+def test_sweep_plots_show_failed_runs_apart():
+    """A failed run (status not ok) is a red cross on the bottom edge, not a point nor part of the mean."""
+    from experiments.sweep import plot_sweep
+
+    rows = [{"wind.speed_mps": 0.0, "seed": s, "model": "kinematic", "status": "ok", "convergence_time_s": 30.0 + s}
+            for s in range(2)]
+    rows.append({"wind.speed_mps": 0.0, "seed": 2, "model": "kinematic", "status": "ground strike: aircraft 1",
+                 "convergence_time_s": 5.0})  # as an old row might still carry
+    fig = plot_sweep(rows, ["wind.speed_mps", "seed"])
+    ax = fig.axes[0]
+    points = [ln for ln in ax.lines if ln.get_marker() == "o"]
+    ys = sorted(float(y) for ln in points for y in ln.get_ydata())
+    assert ys == [30.0, 31.0]
+    crosses = [ln for ln in ax.lines if ln.get_marker() == "x"]
+    assert len(crosses) == 1 and crosses[0].get_color() == "tab:red"
+    mean = [ln for ln in ax.lines if ln.get_linestyle() == "-"][0]
+    assert list(mean.get_ydata()) == [30.5]
