@@ -144,7 +144,7 @@ class SixDofVehicles:
             if cfg.autopilot.vertical == "tecs":
                 tecs = TECS(gains, coeffs.a_v2, targets.altitude_wn, targets.speed_wn)
             self.autopilots.append(Autopilot(gains, max_bank, tecs))
-            rng = np.random.default_rng(np.random.SeedSequence(cfg.seed, spawn_key=(STREAM_SENSORS, i)))
+            rng = np.random.default_rng(np.random.SeedSequence(cfg.seed, spawn_key=(STREAM_SENSORS, a.id)))  # by id: paired
             self.bias.append(tuple(math.radians(s.rate_bias_dps) * b for b in rng.standard_normal(3)))
             self.noise.append(_Noise(rng, 8))
         n = self.n

@@ -524,20 +524,20 @@ def test_announced_leave_and_rejoin_reconverge_under_40_percent_loss(loss):
 
     net = {"latency_s": 0.05, "jitter_s": 0.02, "loss": 0.4} if loss == "bernoulli" else \
         {"latency_s": 0.05, "jitter_s": 0.02, "loss": 0.1, "burst": {"p_enter": 0.2, "p_exit": 0.4, "loss_bad": 1.0}}
-    fault = {"kind": "leave", "aircraft": 3, "start_s": 45.0, "end_s": 60.0, "announce": True,
+    fault = {"kind": "leave", "aircraft": 3, "start_s": 30.0, "end_s": 40.0, "announce": True,
              "hold_center_en_m": [0.0, 62.0], "hold_radius_m": 30.0}
     for seed in range(10):
-        cfg = _cfg(seed=seed, duration_s=120.0, network=net, faults=[fault])
+        cfg = _cfg(seed=seed, duration_s=100.0, network=net, faults=[fault])
         assert 0.38 < RadioSettings(loss=cfg.network.loss, burst=None if loss == "bernoulli" else
                                     BurstSettings(**cfg.network.burst.model_dump())).mean_loss() < 0.42
         ds = simulate(cfg).dataset
         s = summarize(ds, 10.0, 10.0)
         t = ds.time.values
         # aircraft 2 registered 3 again: it hears both neighbours most of the time (40 % loss times some out)
-        assert np.mean(ds.table_size.values[t > 70.0, 1] == 2) > 0.6, seed
-        assert np.mean(ds.table_size.values[t > 70.0, 2] == 1) > 0.6, seed
-        assert s["convergence_time_s"] is not None and s["convergence_time_s"] <= 60.0, (seed, s["convergence_note"])
-        assert s["convergence_reference_s"] == pytest.approx(60.0)
+        assert np.mean(ds.table_size.values[t > 50.0, 1] == 2) > 0.6, seed
+        assert np.mean(ds.table_size.values[t > 50.0, 2] == 1) > 0.6, seed
+        assert s["convergence_time_s"] is not None and s["convergence_time_s"] <= 55.0, (seed, s["convergence_note"])
+        assert s["convergence_reference_s"] == pytest.approx(40.0)
 
 
 # --- metrics that cannot flatter -----------------------------------------------------------------
