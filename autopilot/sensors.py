@@ -80,22 +80,21 @@ class Gps:
         ticks = np.unique(np.ceil(m * self.ticks_per_fix - 1e-9).astype(np.int64))
         return ticks[ticks <= n_steps]
 
-    def dead_reckoned(self, now_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Position and ground velocity now: the last fix propagated with its velocity, turning at the
-        course rate of the last two fixes (constant turn rate and speed: on a circle the GPS velocity
-        of a fix 0.05-0.3 s old lags the course by the turn it has made since, which the guidance would
-        otherwise fly as a steady error inward). During an outage the last fix keeps being propagated;
-        before the first fix the position is NaN."""
+    def dead_reckoned(self, now_s: float, turn_rate_radps=None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Position and ground velocity now: the last fix propagated with its velocity, the velocity
+        turning at turn_rate_radps (ENU, counter-clockwise positive; the AHRS's, see ``Ahrs``) or, without
+        one, at the course rate of the last two fixes. On a circle the GPS velocity of a fix 0.05-0.3 s
+        old lags the course by the turn made since, which the guidance would otherwise fly as a steady
+        error inward (1.7 m on the 30 m circle at 11 m/s). During an outage the last fix keeps being
+        propagated; before the first fix the position is NaN."""
         age = now_s - self.fix_time_s
         age = np.where(np.isfinite(age), age, 0.0)
-        w = self.course_rate_radps
+        w = self.course_rate_radps if turn_rate_radps is None else np.asarray(turn_rate_radps, dtype=float)
         wa = w * age
-        small = np.abs(wa) < 1e-6
-        w_safe = np.where(small, 1.0, w)
+        # integral of R(w t) v dt over [0, age] = [[f1, -f2], [f2, f1]] v; sinc form has no 0/0 at w = 0
+        f1 = age * np.sinc(wa / np.pi)
+        f2 = age * 0.5 * wa * np.sinc(wa / (2.0 * np.pi)) ** 2
         s_, c_ = np.sin(wa), np.cos(wa)
-        # integral of R(w t) v dt over [0, age]: A v with A = [[sin, -(1 - cos)], [1 - cos, sin]] / w
-        f1 = np.where(small, age, s_ / w_safe)
-        f2 = np.where(small, 0.5 * w * age * age, (1.0 - c_) / w_safe)
         ve, vn = self.vel_e_mps, self.vel_n_mps
         east = self.east_m + f1 * ve - f2 * vn
         north = self.north_m + f2 * ve + f1 * vn
@@ -131,6 +130,24 @@ class Gps:
             self.vel_e_mps[ok], self.vel_n_mps[ok] = ve[ok], vn[ok]
             self.fix_time_s[ok] = t
             self.fix = ok.copy()
+
+
+class Ahrs:
+    """The turn rate the navigation propagates with, from the sensed bank and airspeed of a coordinated
+    turn: psi_dot = -g tan(bank) / V (positive bank turns clockwise, ENU angles counter-clockwise).
+    White noise on bank and airspeed, one generator per aircraft, drawn at every read."""
+
+    G_MPS2 = 9.80665
+
+    def __init__(self, bank_noise_rad: float, airspeed_noise_mps: float, rngs: Sequence[np.random.Generator]) -> None:
+        self.sd = (float(bank_noise_rad), float(airspeed_noise_mps))
+        self._noise = _Blocks(rngs, 2)
+
+    def turn_rate(self, bank_rad, airspeed_mps) -> np.ndarray:
+        w = self._noise.next()
+        bank = np.asarray(bank_rad, dtype=float) + self.sd[0] * w[:, 0]
+        speed = np.maximum(np.asarray(airspeed_mps, dtype=float) + self.sd[1] * w[:, 1], 1.0)
+        return -self.G_MPS2 * np.tan(bank) / speed
 
 
 class Airspeed:

@@ -21,7 +21,7 @@ from tqdm import tqdm
 from autopilot.curves import Circle, Ellipse
 from autopilot.gvf import GVFParams, gvf_bank_on
 from experiments.config import Config, config_to_yaml
-from experiments.formation_backends import DistributedFormation, MatrixFormation, build_gps, faults_json
+from experiments.formation_backends import DistributedFormation, MatrixFormation, build_ahrs, build_gps, faults_json
 from experiments.vehicles import SIXDOF_VARS, build_vehicles
 from experiments.provenance import provenance_attrs
 from experiments.tuning import keep_heap_memory
@@ -97,6 +97,7 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
     curve = build_curve(cfg)
     consensus = build_consensus(cfg)
     gps = build_gps(cfg)
+    ahrs = build_ahrs(cfg)
     formation = build_formation(cfg, consensus, gps)
     gp = GVFParams(
         ke=cfg.guidance.ke,
@@ -145,7 +146,8 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
             formation.update(k, st)
             if is_guidance[k] and k < n_steps:
                 if use_gps_nav:  # what the aircraft knows: its last fix, dead-reckoned to now
-                    nav_e, nav_n, nav_ve, nav_vn = gps.dead_reckoned(k * dt)
+                    turn = ahrs.turn_rate(st.bank_rad, st.airspeed_mps)  # sensed: the propagation's turn
+                    nav_e, nav_n, nav_ve, nav_vn = gps.dead_reckoned(k * dt, turn)
                     if not np.all(np.isfinite(nav_e)):  # no fix yet: fly on truth until the first fix
                         ok = np.isfinite(nav_e)
                         nav_e, nav_n = np.where(ok, nav_e, st.east_m), np.where(ok, nav_n, st.north_m)

@@ -443,6 +443,23 @@ def test_gps_outage_propagates_the_last_fix_with_its_velocity():
     assert math.hypot(ve[0], vn[0]) == pytest.approx(V, rel=1e-9)
     # and it moves: the position is not frozen at the last fix
     assert math.hypot(e[0] - gps.east_m[0], n[0] - gps.north_m[0]) > 15.0
+    # with the AHRS's turn rate (what the runner passes): the same circle; with no turn, the tangent line
+    e, n, _, _ = gps.dead_reckoned(t_fix + 1.5, [w])
+    assert math.hypot(e[0] - R * math.cos(th), n[0] - R * math.sin(th)) < 1e-9
+    e, n, _, _ = gps.dead_reckoned(t_fix + 1.5, [0.0])
+    assert e[0] == pytest.approx(gps.east_m[0] + 1.5 * gps.vel_e_mps[0], abs=1e-12)
+    assert n[0] == pytest.approx(gps.north_m[0] + 1.5 * gps.vel_n_mps[0], abs=1e-12)
+
+
+def test_ahrs_turn_rate_is_the_coordinated_turn():
+    from autopilot.sensors import Ahrs
+
+    ahrs = Ahrs(0.0, 0.0, [np.random.default_rng(0)] * 2)
+    np.testing.assert_allclose(ahrs.turn_rate([math.radians(22.3), -0.1], [11.0, 12.0]),
+                               [-9.80665 * math.tan(math.radians(22.3)) / 11.0, 9.80665 * math.tan(0.1) / 12.0])
+    noisy = Ahrs(math.radians(0.3), 0.2, [np.random.default_rng(k) for k in range(4000)])
+    r = noisy.turn_rate(np.full(4000, 0.4), np.full(4000, 11.0))
+    assert r.mean() == pytest.approx(-9.80665 * math.tan(0.4) / 11.0, rel=0.01) and r.std() > 1e-3
 
 
 def test_navigation_defaults_to_gps_and_truth_stays_an_option():
