@@ -145,8 +145,12 @@ def test_6dof_matches_the_kinematic_baseline_in_steady_wind(name):
     assert np.sqrt(np.mean(gap**2)) < tol["steady_gap_rms_rad"]
     assert mj["phase_error_band_rad"] == pytest.approx(mk["phase_error_band_rad"], abs=tol["band_rad"])
     assert mj["radius_error_band_m"] == pytest.approx(mk["radius_error_band_m"], abs=tol["radius_band_m"])
-    # and the wind is felt: the bands are wider than in still air (0.024 rad, 1.0 m kinematic)
-    assert mk["phase_error_band_rad"] > 0.035 and mk["radius_error_band_m"] > 2.0
+    # and the wind is felt: the radius band is wider than in still air (same seed, kinematic: 1.42 m; wind_3
+    # 1.75 m, wind_5 2.93 m). The phase band no longer is: each node advances a neighbour's phase at the rate
+    # that neighbour sent (formation.phase_rate: sender), which takes out most of what the wind did to it
+    # (0.025 rad in still air, 0.032 and 0.025 rad at 3 and 5 m/s; 0.036 and 0.039 with the still-air rate)
+    still = study_metrics(simulate(load_config(CONFIGS / "wind_0.yaml")).dataset)
+    assert mk["radius_error_band_m"] > 1.15 * still["radius_error_band_m"]
 
 
 # Light Dryden turbulence (3 m/s steady wind, W20 = 7.7 m/s) is no longer a match: the kinematic model

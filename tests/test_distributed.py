@@ -588,3 +588,18 @@ def test_no_edge_among_the_aircraft_present_is_null_not_zero():
 def test_matrix_mode_logs_no_table_size():
     ds = simulate(_cfg(duration_s=30.0, formation__mode="matrix")).dataset
     assert np.all(np.isnan(ds.table_size.values))
+
+
+def test_sender_rate_prediction_narrows_the_phase_band_in_wind():
+    """5 m/s wind: ground speed and phase rate swing with the position on the circle, so the still-air rate
+    mis-advances every neighbour; the rate the neighbour sent (from its GPS ground velocity) does not."""
+    from experiments.compare import study_metrics
+    from experiments.config import load_config
+
+    bands = {}
+    for mode in ("sender", "still_air"):
+        bands[mode] = [study_metrics(simulate(load_config(CONFIGS / "wind_5.yaml",
+                                                          [f"formation.phase_rate={mode}", f"seed={seed}"])).dataset)
+                       ["phase_error_band_rad"] for seed in (1, 2, 3)]
+    assert all(a < b for a, b in zip(bands["sender"], bands["still_air"])), bands
+    assert np.mean(bands["sender"]) < 0.7 * np.mean(bands["still_air"]), bands
