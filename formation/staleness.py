@@ -37,32 +37,64 @@ def delay_cdf(latency_s: float, jitter_s: float, dt_s: float, ticks: np.ndarray)
 def expected_age_s(task_ticks: np.ndarray, send_ticks: np.ndarray, send_stamps_s: np.ndarray, dt_s: float,
                    latency_s: float, jitter_s: float, loss: float, depth: int = 12) -> float:
     """Mean age (GPS time of the task minus the stamp) of the newest message from a neighbour at each
-    of the receiver's tasks, given that one has arrived. send_ticks ascending, stamps aligned with them."""
-    send_ticks = np.asarray(send_ticks)
-    ages, weights = [], []
-    for T in np.asarray(task_ticks):
-        k = int(np.searchsorted(send_ticks, T, side="left"))  # sends strictly before T (a send at T is not seen)
-        idx = np.arange(k - 1, max(-1, k - 1 - depth), -1)
-        if idx.size == 0:
-            continue
-        q = (1.0 - loss) * delay_cdf(latency_s, jitter_s, dt_s, T - send_ticks[idx])
-        none_newer = np.concatenate(([1.0], np.cumprod(1.0 - q)[:-1]))
-        p = q * none_newer  # this one is the newest delivered
-        ages.append(float(np.sum(p * (T * dt_s - np.asarray(send_stamps_s)[idx]))))
-        weights.append(float(p.sum()))
-    w = float(np.sum(weights))
-    return float(np.sum(ages) / w) if w > 0 else math.nan
+    of the receiver's tasks, given that one has arrived. send_ticks ascending, stamps aligned with them.
+
+    The newest delivered of the last `depth` sends before a task is message m with probability
+    q_m prod_{newer} (1 - q), q = (1 - loss) P(delay <= task - send)."""
+    T = np.asarray(task_ticks)
+    S = np.asarray(send_ticks)
+    stamps = np.asarray(send_stamps_s, dtype=float)
+    if T.size == 0 or S.size == 0:
+        return math.nan
+    k = np.searchsorted(S, T, side="left")  # sends strictly before T (a send at T is not seen)
+    idx = k[:, None] - 1 - np.arange(depth)[None, :]
+    valid = idx >= 0
+    idx = np.maximum(idx, 0)
+    q = np.where(valid, (1.0 - loss) * delay_cdf(latency_s, jitter_s, dt_s, T[:, None] - S[idx]), 0.0)
+    none_newer = np.concatenate((np.ones((T.size, 1)), np.cumprod(1.0 - q, axis=1)[:, :-1]), axis=1)
+    p = q * none_newer  # this one is the newest delivered
+    w = float(p.sum())
+    return float(np.sum(p * (T[:, None] * dt_s - stamps[idx])) / w) if w > 0 else math.nan
 
 
-def equilibrium_edge_errors(edges: Sequence[tuple[int, int]], n: int, desired_rad, b: np.ndarray) -> np.ndarray:
-    """z at the equilibrium B z + b = mean(b) 1 with z = B^T theta - z* (edge errors, rad)."""
+def _incidence(edges: Sequence[tuple[int, int]], n: int) -> np.ndarray:
     E = np.asarray(edges, dtype=int).reshape(-1, 2)
     B = np.zeros((n, len(E)))
     B[E[:, 0], np.arange(len(E))] = 1.0
     B[E[:, 1], np.arange(len(E))] = -1.0
+    return B
+
+
+class _Laplacian:
+    """Solves L theta = r for r summing to zero on each connected component (theta: zero mean on each),
+    by an LU of L + sum_c 1_c 1_c^T / n_c, which is regular."""
+
+    def __init__(self, B: np.ndarray) -> None:
+        from scipy.sparse.csgraph import connected_components
+
+        L = B @ B.T
+        n = L.shape[0]
+        _, self.labels = connected_components(np.abs(L) > 0, directed=False)
+        self.counts = np.bincount(self.labels, minlength=self.labels.max() + 1 if n else 0)
+        P = (self.labels[:, None] == self.labels[None, :]) / self.counts[self.labels][:, None]
+        self.M = L + P
+
+    def centred(self, b: np.ndarray) -> np.ndarray:
+        """b minus its mean over each component."""
+        return b - (np.bincount(self.labels, b, self.counts.size) / self.counts)[self.labels]
+
+    def solve(self, r: np.ndarray) -> np.ndarray:
+        return np.linalg.solve(self.M, r)
+
+
+def equilibrium_edge_errors(edges: Sequence[tuple[int, int]], n: int, desired_rad, b: np.ndarray,
+                            _solver: _Laplacian | None = None) -> np.ndarray:
+    """z at the equilibrium B z + b = mean(b) 1 (the mean over each connected component: equal rates are
+    forced only within one) with z = B^T theta - z* (edge errors, rad)."""
+    B = _incidence(edges, n)
+    lap = _Laplacian(B) if _solver is None else _solver
     zs = np.asarray(desired_rad, dtype=float)
-    theta = np.linalg.pinv(B @ B.T) @ (B @ zs - (b - b.mean()))
-    return B.T @ theta - zs
+    return B.T @ lap.solve(B @ zs - lap.centred(b)) - zs
 
 
 def predicted_bias(edges: Sequence[tuple[int, int]], n: int, desired_rad, ages_s: Mapping[tuple[int, int], float],
@@ -76,13 +108,15 @@ def predicted_bias(edges: Sequence[tuple[int, int]], n: int, desired_rad, ages_s
     """
     g = np.asarray(own_ages_s, dtype=float)
     omega = -direction * speed_mps / radius_m
+    B = _incidence(edges, n)
+    lap = _Laplacian(B)  # once: only b changes between the steps
     z = np.zeros(len(edges))
     for _ in range(8):  # omega depends on the common radius, which depends on b: a few fixed-point steps
         w_hat = 0.0 if rate_hat is None else (omega if rate_hat == "exact" else float(rate_hat))
         b = np.zeros(n)
         for (i, j), a in ages_s.items():
             b[i] += (omega - w_hat) * (a - g[i])
-        z = equilibrium_edge_errors(edges, n, desired_rad, b)
+        z = equilibrium_edge_errors(edges, n, desired_rad, b, lap)
         c = -direction * gain_m_per_rad * float(b.mean())
         omega = -direction * speed_mps / (radius_m + c)
     return z, omega
