@@ -28,23 +28,24 @@ class GpsSettings:
 
 
 class _Blocks:
-    """Standard normals pre-drawn in blocks, one generator per aircraft: row m is fix m of every aircraft.
+    """Standard normals pre-drawn in blocks, one generator per aircraft: row m is draw m of every aircraft.
 
     Chunked draws from a numpy Generator continue one sequence, so the block length (chosen from the
-    fleet size to bound memory) does not change any aircraft's numbers."""
+    fleet size to bound memory, 32 MB) does not change any aircraft's numbers. Each aircraft's block is
+    contiguous and filled in place: a refill costs one generator call per aircraft."""
 
     def __init__(self, rngs: Sequence[np.random.Generator], width: int) -> None:
         self.rngs, self.width = list(rngs), width
-        self.block = max(1, min(256, 2**20 // max(1, len(self.rngs) * width)))
-        self._buf = np.empty((self.block, len(self.rngs), width))
+        self.block = max(1, min(1024, 2**22 // max(1, len(self.rngs) * width)))
+        self._buf = np.empty((len(self.rngs), self.block, width))
         self._i = self.block
 
     def next(self) -> np.ndarray:
         if self._i == self.block:
             for k, rng in enumerate(self.rngs):
-                self._buf[:, k, :] = rng.standard_normal((self.block, self.width))
+                rng.standard_normal(out=self._buf[k])
             self._i = 0
-        row = self._buf[self._i]
+        row = self._buf[:, self._i, :]
         self._i += 1
         return row
 
@@ -82,7 +83,8 @@ class Gps:
 
     def dead_reckoned(self, now_s: float, turn_rate_radps=None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Position and ground velocity now: the last fix propagated with its velocity, the velocity
-        turning at turn_rate_radps (ENU, counter-clockwise positive; the AHRS's, see ``Ahrs``) or, without
+        turning at turn_rate_radps (ENU, counter-clockwise positive; the runner passes the commanded turn,
+        ``coordinated_turn_rate``) or, without
         one, at the course rate of the last two fixes. On a circle the GPS velocity of a fix 0.05-0.3 s
         old lags the course by the turn made since, which the guidance would otherwise fly as a steady
         error inward (1.7 m on the 30 m circle at 11 m/s). During an outage the last fix keeps being
@@ -132,22 +134,13 @@ class Gps:
             self.fix = ok.copy()
 
 
-class Ahrs:
-    """The turn rate the navigation propagates with, from the sensed bank and airspeed of a coordinated
-    turn: psi_dot = -g tan(bank) / V (positive bank turns clockwise, ENU angles counter-clockwise).
-    White noise on bank and airspeed, one generator per aircraft, drawn at every read."""
+G_MPS2 = 9.80665
 
-    G_MPS2 = 9.80665
 
-    def __init__(self, bank_noise_rad: float, airspeed_noise_mps: float, rngs: Sequence[np.random.Generator]) -> None:
-        self.sd = (float(bank_noise_rad), float(airspeed_noise_mps))
-        self._noise = _Blocks(rngs, 2)
-
-    def turn_rate(self, bank_rad, airspeed_mps) -> np.ndarray:
-        w = self._noise.next()
-        bank = np.asarray(bank_rad, dtype=float) + self.sd[0] * w[:, 0]
-        speed = np.maximum(np.asarray(airspeed_mps, dtype=float) + self.sd[1] * w[:, 1], 1.0)
-        return -self.G_MPS2 * np.tan(bank) / speed
+def coordinated_turn_rate(bank_rad, airspeed_mps) -> np.ndarray:
+    """psi_dot = -g tan(bank) / V (rad/s, ENU: positive bank turns clockwise). The navigation propagates
+    the last fix with the turn the autopilot itself commands (its own output: no sensor, no true state)."""
+    return -G_MPS2 * np.tan(np.asarray(bank_rad, dtype=float)) / np.maximum(np.asarray(airspeed_mps, dtype=float), 1.0)
 
 
 class Airspeed:

@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from autopilot.sensors import Ahrs, Airspeed, Gps, GpsSettings
+from autopilot.sensors import Airspeed, Gps, GpsSettings
 from experiments.config import Config
 from formation.consensus import RadiusConsensus
 from formation.node import FormationNode, NodeSettings, OwnSense
@@ -30,7 +30,7 @@ from formation.radio import BurstSettings, Radio, RadioSettings
 from formation.staleness import expected_age_s, predicted_bias
 
 # named random streams, spawned from the run's seed (3 and 4 are the 6-DOF wing's, experiments.vehicles)
-STREAM_RADIO, STREAM_GPS, STREAM_CLOCK, STREAM_AIRSPEED, STREAM_AHRS = 1, 2, 5, 6, 7
+STREAM_RADIO, STREAM_GPS, STREAM_CLOCK, STREAM_AIRSPEED = 1, 2, 5, 6
 _STALENESS_MAX_AIRCRAFT = 200  # the predicted bias walks every task of the steady window: small fleets only
 
 
@@ -332,12 +332,6 @@ def build_gps(cfg: Config) -> Gps:
     g = cfg.gps
     return Gps(GpsSettings(g.rate_hz, g.noise_m, g.latency_s, g.velocity_noise_mps), len(cfg.aircraft), cfg.step_s,
                [rng_for(cfg.seed, STREAM_GPS, a) for a in cfg.ids])
-
-
-def build_ahrs(cfg: Config) -> Ahrs:
-    """The turn rate for the navigation's propagation, from sensed bank and airspeed (one stream per aircraft)."""
-    s = cfg.sensors
-    return Ahrs(math.radians(s.attitude_noise_deg), s.airspeed_noise_mps, [rng_for(cfg.seed, STREAM_AHRS, a) for a in cfg.ids])
 
 
 def faults_json(cfg: Config) -> str:

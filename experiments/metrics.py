@@ -186,7 +186,8 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         conv = convergence_time(t, err, t_ref, tol)
         if conv is None:
             note = "the largest edge error is not below the tolerance at the end of the run"
-    steady = t >= t_ref + 2.0 * ((t[-1] if t.size else t_ref) - t_ref) / 3.0 - 1e-9
+    t_end = t[-1] if t.size else t_ref
+    steady = (t >= t_ref + 2.0 * (t_end - t_ref) / 3.0 - 1e-9) if t_end > t_ref else np.zeros(t.size, dtype=bool)
     staleness = json.loads(a.get("staleness_json", "{}"))
 
     def _max(x):

@@ -20,8 +20,9 @@ from tqdm import tqdm
 
 from autopilot.curves import Circle, Ellipse
 from autopilot.gvf import GVFParams, gvf_bank_on
+from autopilot.sensors import coordinated_turn_rate
 from experiments.config import Config, config_to_yaml
-from experiments.formation_backends import DistributedFormation, MatrixFormation, build_ahrs, build_gps, faults_json
+from experiments.formation_backends import DistributedFormation, MatrixFormation, build_gps, faults_json
 from experiments.vehicles import SIXDOF_VARS, build_vehicles
 from experiments.provenance import provenance_attrs
 from experiments.tuning import keep_heap_memory
@@ -70,7 +71,7 @@ AIRCRAFT_VARS = {
     "bank_cmd_rad": ("rad", "bank-angle command from the GVF"),
     "radius_cmd_m": ("m", "commanded radius R + u_r"),
     "phase_rad": ("rad", "phase atan2(north - c_n, east - c_e), counter-clockwise from east"),
-    "table_size": ("1", "neighbours heard within the timeout (on-board table rows in use)"),
+    "table_size": ("1", "neighbours heard within the timeout (on-board table rows in use; NaN in matrix mode)"),
     "away": ("1", "1 while the aircraft has left the formation (leave fault)"),
 }
 
@@ -97,7 +98,6 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
     curve = build_curve(cfg)
     consensus = build_consensus(cfg)
     gps = build_gps(cfg)
-    ahrs = build_ahrs(cfg)
     formation = build_formation(cfg, consensus, gps)
     gp = GVFParams(
         ke=cfg.guidance.ke,
@@ -146,7 +146,7 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
             formation.update(k, st)
             if is_guidance[k] and k < n_steps:
                 if use_gps_nav:  # what the aircraft knows: its last fix, dead-reckoned to now
-                    turn = ahrs.turn_rate(st.bank_rad, st.airspeed_mps)  # sensed: the propagation's turn
+                    turn = coordinated_turn_rate(bank_cmd, speed_sp)  # the turn it commands: propagates the fix
                     nav_e, nav_n, nav_ve, nav_vn = gps.dead_reckoned(k * dt, turn)
                     if not np.all(np.isfinite(nav_e)):  # no fix yet: fly on truth until the first fix
                         ok = np.isfinite(nav_e)

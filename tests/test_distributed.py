@@ -451,15 +451,14 @@ def test_gps_outage_propagates_the_last_fix_with_its_velocity():
     assert n[0] == pytest.approx(gps.north_m[0] + 1.5 * gps.vel_n_mps[0], abs=1e-12)
 
 
-def test_ahrs_turn_rate_is_the_coordinated_turn():
-    from autopilot.sensors import Ahrs
+def test_commanded_turn_rate_is_the_coordinated_turn():
+    from autopilot.sensors import coordinated_turn_rate
 
-    ahrs = Ahrs(0.0, 0.0, [np.random.default_rng(0)] * 2)
-    np.testing.assert_allclose(ahrs.turn_rate([math.radians(22.3), -0.1], [11.0, 12.0]),
+    np.testing.assert_allclose(coordinated_turn_rate([math.radians(22.3), -0.1], [11.0, 12.0]),
                                [-9.80665 * math.tan(math.radians(22.3)) / 11.0, 9.80665 * math.tan(0.1) / 12.0])
-    noisy = Ahrs(math.radians(0.3), 0.2, [np.random.default_rng(k) for k in range(4000)])
-    r = noisy.turn_rate(np.full(4000, 0.4), np.full(4000, 11.0))
-    assert r.mean() == pytest.approx(-9.80665 * math.tan(0.4) / 11.0, rel=0.01) and r.std() > 1e-3
+    # on the 30 m circle at 11 m/s the turn that flies it is the orbital rate
+    bank = math.atan(11.0**2 / (9.80665 * 30.0))
+    assert coordinated_turn_rate(bank, 11.0) == pytest.approx(-11.0 / 30.0, rel=1e-12)
 
 
 def test_navigation_defaults_to_gps_and_truth_stays_an_option():
