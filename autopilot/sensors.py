@@ -87,7 +87,7 @@ class Gps:
         ``coordinated_turn_rate``) or, without
         one, at the course rate of the last two fixes. On a circle the GPS velocity of a fix 0.05-0.3 s
         old lags the course by the turn made since, which the guidance would otherwise fly as a steady
-        error inward (1.7 m on the 30 m circle at 11 m/s). During an outage the last fix keeps being
+        error inward (1.8 m on the 30 m circle at 11 m/s). During an outage the last fix keeps being
         propagated; before the first fix the position is NaN."""
         age = now_s - self.fix_time_s
         age = np.where(np.isfinite(age), age, 0.0)
