@@ -21,6 +21,7 @@ from tqdm import tqdm
 
 from autopilot.curves import Circle, Ellipse
 from autopilot.gvf import GVFParams, gvf_bank_on
+from autopilot.sensors import coordinated_turn_rate
 from experiments.config import Config, ConfigError, config_to_yaml
 from experiments.formation_backends import DistributedFormation, MatrixFormation, build_gps, faults_json
 from experiments.vehicles import SIXDOF_VARS, build_vehicles
@@ -75,7 +76,7 @@ AIRCRAFT_VARS = {
     "bank_cmd_rad": ("rad", "bank-angle command from the GVF"),
     "radius_cmd_m": ("m", "commanded radius R + u_r"),
     "phase_rad": ("rad", "phase atan2(north - c_n, east - c_e), counter-clockwise from east"),
-    "table_size": ("1", "neighbours heard within the timeout (on-board table rows in use)"),
+    "table_size": ("1", "neighbours heard within the timeout (on-board table rows in use; NaN in matrix mode)"),
     "away": ("1", "1 while the aircraft has left the formation (leave fault)"),
 }
 
@@ -203,8 +204,8 @@ def simulate(cfg: Config, progress: bool = False, keep_on_interrupt: bool = Fals
             formation.update(k, st)
             if is_guidance[k] and k < n_steps:
                 if use_gps_nav:  # what the aircraft knows: its last fix, dead-reckoned to now
-                    nav_e, nav_n = gps.dead_reckoned(k * dt)
-                    nav_ve, nav_vn = gps.vel_e_mps, gps.vel_n_mps
+                    turn = coordinated_turn_rate(bank_cmd, speed_sp)  # the turn it commands: propagates the fix
+                    nav_e, nav_n, nav_ve, nav_vn = gps.dead_reckoned(k * dt, turn)
                     if not np.all(np.isfinite(nav_e)):  # no fix yet: fly on truth until the first fix
                         ok = np.isfinite(nav_e)
                         nav_e, nav_n = np.where(ok, nav_e, st.east_m), np.where(ok, nav_n, st.north_m)
@@ -296,6 +297,7 @@ def simulate(cfg: Config, progress: bool = False, keep_on_interrupt: bool = Fals
             "formation_mode": cfg.formation.mode,
             "faults_json": faults_json(cfg),
             "messages_json": json.dumps(formation.message_summary()),
+            "staleness_json": json.dumps(formation.staleness()),
             "frame": "local ENU (east, north, up), metres; angles counter-clockwise from east",
             "config_yaml": config_to_yaml(cfg) if config_yaml is None else config_yaml,
             **provenance_attrs(),
