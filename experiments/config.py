@@ -17,6 +17,8 @@ from typing import Annotated, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from autopilot.curves import Circle, Ellipse, Racetrack
+
 PosFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 NonNegFloat = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
@@ -32,24 +34,51 @@ class _Strict(BaseModel):
 
 
 class TrajectoryConfig(_Strict):
-    type: Literal["circle", "ellipse"] = "circle"
+    type: Literal["circle", "ellipse", "racetrack"] = "circle"
     center_en_m: Vec2 = (0.0, 0.0)
-    radius_m: PosFloat
-    # ellipse only: semi-axes along its rotated x and y axes, rotation counter-clockwise from east
+    # circle: its radius; racetrack: the radius of its half circles; ellipse: not used (semi_axes_m)
+    radius_m: PosFloat | None = None
+    # ellipse only: semi-axes along its rotated x and y axes
     semi_axes_m: tuple[PosFloat, PosFloat] | None = None
-    rotation_deg: Finite = 0.0
+    straight_m: PosFloat | None = None  # racetrack only: length of each straight
+    rotation_deg: Finite = 0.0  # ellipse: its a axis, racetrack: its straights; counter-clockwise from east
     direction: Literal["cw", "ccw"] = "ccw"
 
     @model_validator(mode="after")
-    def _ellipse_axes(self):
-        if self.type == "ellipse" and self.semi_axes_m is None:
-            raise ValueError("semi_axes_m: required when type is ellipse")
+    def _shape_keys(self):
+        needs = {"circle": ("radius_m",), "ellipse": ("semi_axes_m",), "racetrack": ("radius_m", "straight_m")}
+        for key in needs[self.type]:
+            if getattr(self, key) is None:
+                raise ValueError(f"{key}: required field is missing (type {self.type})")
+        for key in ("radius_m", "semi_axes_m", "straight_m"):
+            if key not in needs[self.type] and getattr(self, key) is not None:
+                raise ValueError(f"{key}: not used by a {self.type} (it takes {', '.join(needs[self.type])})")
         return self
 
     @property
     def direction_sign(self) -> int:
         """s of the GVF: +1 clockwise, -1 counter-clockwise."""
         return 1 if self.direction == "cw" else -1
+
+    def curve(self):
+        """The closed curve (autopilot.curves) in SI units and radians."""
+        rot = math.radians(self.rotation_deg)
+        if self.type == "circle":
+            return Circle(self.center_en_m, self.radius_m)
+        if self.type == "ellipse":
+            return Ellipse(self.center_en_m, *self.semi_axes_m, rot)
+        return Racetrack(self.center_en_m, self.radius_m, self.straight_m, rot)
+
+    @property
+    def reference_radius_m(self) -> float:
+        """The circle's radius; for another curve, L / 2 pi (the circle of the same length): the R of R + u_r."""
+        return self.radius_m if self.type == "circle" else self.curve().equivalent_radius_m()
+
+    def smallest_size_m(self) -> float:
+        """How far the level set can shrink before the curve degenerates."""
+        if self.type == "ellipse":
+            return min(self.semi_axes_m)
+        return self.radius_m
 
 
 class GuidanceConfig(_Strict):
@@ -301,6 +330,9 @@ class Config(_Strict):
             raise ValueError("faults: need formation.mode distributed (the matrix form has no radio or GPS)")
         if any(f.kind == "leave" for f in self.faults) and self.trajectory.type != "circle":
             raise ValueError("faults: leave faults need a circle trajectory")
+        if self.trajectory.type != "circle" and self.formation.max_radius_change_m >= self.trajectory.smallest_size_m():
+            raise ValueError(f"formation.max_radius_change_m: must be under {self.trajectory.smallest_size_m():g} m, "
+                             f"the smallest radius or semi-axis of the {self.trajectory.type}")
         return self
 
     # --- derived, SI and radians ---

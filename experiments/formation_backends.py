@@ -44,10 +44,12 @@ class MatrixFormation:
         self.engage_tick = _engage_tick(cfg)
         self.every = cfg.ticks(cfg.formation.period_s)
         self.center = cfg.trajectory.center_en_m
+        self.curve = cfg.trajectory.curve()
+        self.r_ref = cfg.trajectory.reference_radius_m
         self.u_r = np.zeros(n)
         self.target_e = np.full(n, float(self.center[0]))
         self.target_n = np.full(n, float(self.center[1]))
-        self.target_r = np.full(n, cfg.trajectory.radius_m)
+        self.target_r = np.full(n, self.r_ref)
         self.away = np.zeros(n, dtype=bool)
         self.gps_ok = np.ones(n, dtype=bool)
 
@@ -57,9 +59,9 @@ class MatrixFormation:
     def update(self, tick: int, st) -> None:
         if not self.cfg.formation.enabled or tick < self.engage_tick or (tick - self.engage_tick) % self.every:
             return
-        theta = np.arctan2(st.north_m - self.center[1], st.east_m - self.center[0])
+        theta = self.curve.phase_rad(st.east_m, st.north_m)
         self.u_r = self.consensus.radius_correction(theta)
-        np.add(self.cfg.trajectory.radius_m, self.u_r, out=self.target_r)
+        np.add(self.r_ref, self.u_r, out=self.target_r)
 
     def table_sizes(self, tick: int) -> np.ndarray:
         deg = np.bincount(self.consensus.tail, minlength=self.u_r.size) + np.bincount(
@@ -83,16 +85,18 @@ class DistributedFormation:
         self.engage_tick = _engage_tick(cfg)
         self.every = cfg.ticks(f.period_s)
         self.center = cfg.trajectory.center_en_m
-        R = cfg.trajectory.radius_m
+        R = cfg.trajectory.reference_radius_m
+        curve = cfg.trajectory.curve()
         settings = NodeSettings(
             center_en_m=tuple(self.center),
             radius_m=R,
             direction=cfg.trajectory.direction_sign,
-            gain_m_per_rad=f.gain_m_per_rad,
+            gain_m_per_rad=f.gain_m_per_rad * curve.gain_scale(),
             max_radius_change_m=f.max_radius_change_m,
             timeout_s=f.timeout_s,
             send_requires_fix=f.send_requires_fix,
             predict_phase=f.predict_phase,
+            curve=None if cfg.trajectory.type == "circle" else curve,
         )
         neighbours: dict[int, dict[int, float]] = {a: {} for a in self.ids}
         for (i, j), z in zip(f.graph.edges, cfg.desired_phase_rad()):
@@ -180,7 +184,7 @@ class DistributedFormation:
             self.nodes[self.index[msg.dst]].receive(msg, t)
         if not self.cfg.formation.enabled or tick < self.engage_tick or (tick - self.engage_tick) % self.every:
             return
-        gps, R = self.gps, self.cfg.trajectory.radius_m
+        gps, R = self.gps, self.cfg.trajectory.reference_radius_m
         for k, node in enumerate(self.nodes):
             if self.away[k]:
                 self.used[k] = 0

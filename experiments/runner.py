@@ -18,7 +18,7 @@ import numpy as np
 import xarray as xr
 from tqdm import tqdm
 
-from autopilot.curves import Circle, Ellipse
+from autopilot.curves import Circle
 from autopilot.gvf import GVFParams, gvf_bank_on
 from experiments.config import Config, config_to_yaml
 from experiments.formation_backends import DistributedFormation, MatrixFormation, build_gps, faults_json
@@ -38,11 +38,7 @@ class RunResult:
 
 
 def build_curve(cfg: Config):
-    t = cfg.trajectory
-    if t.type == "circle":
-        return Circle(t.center_en_m, t.radius_m)
-    a, b = t.semi_axes_m
-    return Ellipse(t.center_en_m, a, b, np.radians(t.rotation_deg))
+    return cfg.trajectory.curve()
 
 
 def build_consensus(cfg: Config) -> RadiusConsensus:
@@ -51,7 +47,7 @@ def build_consensus(cfg: Config) -> RadiusConsensus:
         cfg.edge_indices(),
         len(cfg.aircraft),
         cfg.desired_phase_rad(),
-        f.gain_m_per_rad,
+        f.gain_m_per_rad * build_curve(cfg).gain_scale(),  # k in metres of radius of the equal-length circle
         f.max_radius_change_m,
         cfg.trajectory.direction_sign,
     )
@@ -68,8 +64,8 @@ AIRCRAFT_VARS = {
     "airspeed_mps": ("m s-1", "true airspeed"),
     "bank_rad": ("rad", "bank angle, positive right wing down"),
     "bank_cmd_rad": ("rad", "bank-angle command from the GVF"),
-    "radius_cmd_m": ("m", "commanded radius R + u_r"),
-    "phase_rad": ("rad", "phase atan2(north - c_n, east - c_e), counter-clockwise from east"),
+    "radius_cmd_m": ("m", "commanded radius R + u_r (R = L / 2 pi for a curve other than a circle)"),
+    "phase_rad": ("rad", "phase 2 pi s / L, s the arc length counter-clockwise from the curve's origin (a circle's atan2)"),
     "table_size": ("1", "neighbours heard within the timeout (on-board table rows in use)"),
     "away": ("1", "1 while the aircraft has left the formation (leave fault)"),
 }
@@ -106,6 +102,7 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
     )
     circle = isinstance(curve, Circle)
     ce, cn = cfg.trajectory.center_en_m
+    r_ref = cfg.trajectory.reference_radius_m
     n_ac = fleet.n
     n_edges = len(consensus.tail)
     dt = cfg.step_s
@@ -159,7 +156,7 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
                 else:
                     bank_cmd = gvf_bank_on(curve, nav_e, nav_n, formation.u_r, nav_ve, nav_vn, gp)
             if k % log_every == 0:
-                theta = np.arctan2(st.north_m - cn, st.east_m - ce)
+                theta = curve.phase_rad(st.east_m, st.north_m)
                 row = logs
                 row["east_m"][i_log] = st.east_m
                 row["north_m"][i_log] = st.north_m
@@ -170,7 +167,7 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
                 row["airspeed_mps"][i_log] = st.airspeed_mps
                 row["bank_rad"][i_log] = st.bank_rad
                 row["bank_cmd_rad"][i_log] = bank_cmd
-                row["radius_cmd_m"][i_log] = cfg.trajectory.radius_m + formation.u_r
+                row["radius_cmd_m"][i_log] = r_ref + formation.u_r
                 row["phase_rad"][i_log] = theta
                 row["table_size"][i_log] = formation.table_sizes(k)
                 row["away"][i_log] = formation.away
@@ -224,7 +221,9 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
             "engage_s": cfg.formation.engage_s,
             "circle_center_e_m": ce,
             "circle_center_n_m": cn,
-            "circle_radius_m": cfg.trajectory.radius_m,
+            "circle_radius_m": r_ref,  # the circle's, or L / 2 pi of another curve
+            "curve_json": json.dumps(curve.params()),
+            "curve_length_m": float(curve.length_m()),
             "direction": cfg.trajectory.direction,
             "area_center_e_m": cfg.area.center_en_m[0],
             "area_center_n_m": cfg.area.center_en_m[1],

@@ -44,6 +44,9 @@ class NodeSettings:
     timeout_s: float = 2.0  # the paper's 2 s
     send_requires_fix: bool = True  # the paper: transmit only with a 3D fix
     predict_phase: bool = True  # advance a neighbour's phase by its age at the nominal orbital rate
+    # a closed curve (autopilot.curves: phase_rad, orbital_rate_rps) whose arc-length phase replaces the
+    # polar angle; None: the circle of center_en_m and radius_m
+    curve: object = None
 
 
 @dataclass
@@ -119,10 +122,14 @@ class FormationNode:
     # --- second process: the periodic task of Algorithm 1 ---
     def periodic(self, now_s: float, own: OwnSense) -> TaskOutput:
         st = self.settings
-        theta_i = math.atan2(own.north_m - st.center_en_m[1], own.east_m - st.center_en_m[0])
+        if st.curve is None:
+            theta_i = math.atan2(own.north_m - st.center_en_m[1], own.east_m - st.center_en_m[0])
+            # nominal orbital rate: theta decreases when circling clockwise
+            rate = -st.direction * own.airspeed_mps / st.radius_m
+        else:  # arc-length phase on the curve, 2 pi V / L
+            theta_i = float(st.curve.phase_rad(own.east_m, own.north_m))
+            rate = -st.direction * st.curve.orbital_rate_rps(own.airspeed_mps)
         self.theta_rad = theta_i
-        # nominal orbital rate: theta decreases when circling clockwise
-        rate = -st.direction * own.airspeed_mps / st.radius_m
         theta_now = theta_i + rate * (now_s - own.fix_time_s) if st.predict_phase else theta_i
         total, used = 0.0, 0
         for j in self.fresh(now_s):
