@@ -153,7 +153,7 @@ def _ellipse_foot(x, y, a, b, iterations: int = 80):
     hyperellipsoid", Geometric Tools, 2013): in the first quadrant with e0 >= e1 the foot is
     x_i = r_i y_i / (s + r_i) for the unique root s of F(s) = sum (r_i z_i / (s + r_i))^2 - 1 on a
     bracket found in closed form, located here by a fixed number of bisections (80 halve the bracket
-    below double precision). Points on the major axis inside the evolute are handled apart.
+    below double precision). Points on (or within 1e-9 e1 of) the major axis are handled apart.
     """
     x, y, a, b = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (x, y, a, b)))
     swap = b > a  # work with e0 >= e1
@@ -165,14 +165,14 @@ def _ellipse_foot(x, y, a, b, iterations: int = 80):
     n0 = r0 * z0
     lo = z1 - 1.0
     hi = np.where(g < 0.0, 0.0, np.hypot(n0, z1) - 1.0)
-    for _ in range(iterations):
-        mid = 0.5 * (lo + hi)
-        f = (n0 / (mid + r0)) ** 2 + (z1 / (mid + 1.0)) ** 2 - 1.0
-        pos = f > 0.0
-        lo = np.where(pos, mid, lo)
-        hi = np.where(pos, hi, mid)
-    s = 0.5 * (lo + hi)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore"):  # y1 = 0 puts a pole at the bracket's end
+        for _ in range(iterations):
+            mid = 0.5 * (lo + hi)
+            f = (n0 / (mid + r0)) ** 2 + (z1 / (mid + 1.0)) ** 2 - 1.0
+            pos = f > 0.0
+            lo = np.where(pos, mid, lo)
+            hi = np.where(pos, hi, mid)
+        s = 0.5 * (lo + hi)
         f0, f1 = r0 * y0 / (s + r0), y1 / (s + 1.0)
         # on the major axis (y1 = 0): the foot leaves the axis when the point is inside the evolute
         denom = e0 * e0 - e1 * e1
@@ -180,7 +180,9 @@ def _ellipse_foot(x, y, a, b, iterations: int = 80):
         inside = xde < 1.0
         a0 = np.where(inside, e0 * xde, e0)
         a1 = np.where(inside, e1 * np.sqrt(np.maximum(0.0, 1.0 - xde * xde)), 0.0)
-    on_axis = y1 == 0.0
+    # within 1e-9 of the major axis the root s -> -1 is lost to rounding in s + 1; the on-axis foot
+    # is then exact to ~1e-9 e1
+    on_axis = z1 < 1e-9
     f0, f1 = np.where(on_axis, a0, f0), np.where(on_axis, a1, f1)
     f0 = np.where(g == 0.0, y0, f0)
     f1 = np.where(g == 0.0, y1, f1)

@@ -22,7 +22,7 @@ import xarray as xr  # noqa: E402
 import yaml  # noqa: E402
 
 from experiments.config import Config, WindConfig  # noqa: E402
-from experiments.metrics import convergence_time, summarize  # noqa: E402
+from experiments.metrics import convergence_time, curve_errors, curve_of, summarize  # noqa: E402
 from experiments.outputs import read_dataset, save_figure, write_json, write_text  # noqa: E402
 
 MODELS = ("kinematic", "jsbsim")
@@ -50,7 +50,10 @@ def study_metrics(ds: xr.Dataset) -> dict:
       steady phase-error band is as wide as the nominal tolerance, and only this one still measures
       how fast the formation converges.
     - ``phase_error_band_rad``: largest |edge phase error| in the steady state.
-    - ``radius_error_band_m``: largest |distance to the centre - commanded radius| in the steady state.
+    - ``radius_error_band_m``: largest |distance to the centre - commanded radius| in the steady state
+      (circles only; None on another curve).
+    - ``curve_error_band_m``: largest distance to the commanded curve (the nominal one shifted by u_r)
+      in the steady state, for any curve (on a circle, the radius-error band).
     - ``bank_saturated_s``: after engage, the longest time any one aircraft spent with its bank command
       at the limit ``guidance.max_bank_deg`` (the GVF asks for more than it may have).
     - ``energy_used_wh``: battery energy per aircraft, mean over the fleet (6-DOF only; the kinematic
@@ -66,6 +69,7 @@ def study_metrics(ds: xr.Dataset) -> dict:
     dist = np.hypot(ds.east_m.values - ds.attrs["circle_center_e_m"], ds.north_m.values - ds.attrs["circle_center_n_m"])
     away = ds.away.values > 0.5
     radius_err = np.where(away, np.nan, np.abs(dist - ds.radius_cmd_m.values))[steady]
+    curve_err = np.where(away, np.nan, np.abs(curve_errors(ds)))[steady]
     phase_err = np.abs(ds.edge_error_rad.values[steady])
     limit = math.radians(cfg["guidance"]["max_bank_deg"])
     saturated = np.abs(ds.bank_cmd_rad.values[after]) >= limit - _SATURATION_MARGIN_RAD
@@ -91,7 +95,8 @@ def study_metrics(ds: xr.Dataset) -> dict:
                                                     2.0 * s["convergence_tol_rad"]),
         "final_phase_error_max_rad": s["final_phase_error_max_rad"],
         "phase_error_band_rad": _peak(phase_err),
-        "radius_error_band_m": _peak(radius_err),
+        "radius_error_band_m": _peak(radius_err) if s["curve_type"] == "circle" else None,
+        "curve_error_band_m": _peak(curve_err),
         "bank_saturated_s": round(float(saturated.sum(axis=0).max() * log_dt), 9) if saturated.size else 0.0,
         "max_distance_from_center_m": s["max_distance_from_center_m"],
         "left_area": s["left_area"],
@@ -159,8 +164,7 @@ def overlay_trajectories(runs: dict[str, xr.Dataset]):
     th = np.linspace(0, 2 * np.pi, 361)
     ax.plot(a["area_center_e_m"] + a["area_radius_m"] * np.cos(th), a["area_center_n_m"] + a["area_radius_m"] * np.sin(th),
             color="tab:red", lw=1.0, ls="--", label="allowed area")
-    ax.plot(a["circle_center_e_m"] + a["circle_radius_m"] * np.cos(th),
-            a["circle_center_n_m"] + a["circle_radius_m"] * np.sin(th), color="k", lw=0.8, label="target circle")
+    ax.plot(*curve_of(any_ds).points(361), color="k", lw=0.8, label=f"target {type(curve_of(any_ds)).__name__.lower()}")
     for model, ds in runs.items():
         for k, ac in enumerate(ds.aircraft.values):
             ax.plot(ds.east_m.values[:, k], ds.north_m.values[:, k], lw=0.7, ls=_LINESTYLES[k % 4],
@@ -251,6 +255,7 @@ _REPORT_ROWS = [
     ("final_phase_error_max_rad", "final phase error (rad)", ".4f"),
     ("phase_error_band_rad", "steady-state phase-error band (rad)", ".4f"),
     ("radius_error_band_m", "steady-state radius-error band (m)", ".2f"),
+    ("curve_error_band_m", "steady-state distance to the curve (m)", ".2f"),
     ("bank_saturated_s", "time at the bank limit after engage (s)", ".1f"),
     ("max_distance_from_center_m", "max distance from the centre (m)", ".1f"),
     ("energy_used_wh", "energy per aircraft (Wh)", ".3f"),

@@ -52,7 +52,7 @@ class TrajectoryConfig(_Strict):
                 raise ValueError(f"{key}: required field is missing (type {self.type})")
         for key in ("radius_m", "semi_axes_m", "straight_m"):
             if key not in needs[self.type] and getattr(self, key) is not None:
-                raise ValueError(f"{key}: not used by a {self.type} (it takes {', '.join(needs[self.type])})")
+                raise ValueError(f"{key}: not used by type {self.type} (it takes {', '.join(needs[self.type])})")
         return self
 
     @property

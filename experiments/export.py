@@ -23,6 +23,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
+from experiments.metrics import curve_of
 from experiments.outputs import atomic_path, write_text
 
 WGS84_A_M = 6378137.0
@@ -111,10 +112,9 @@ def write_acmi(ds: xr.Dataset, path) -> Path:
 
 
 def _circle_coords(ds, origin, n=73) -> str:
-    a = ds.attrs
-    th = np.linspace(0.0, 2.0 * np.pi, n)
-    lat, lon, _ = enu_to_geodetic(a["circle_center_e_m"] + a["circle_radius_m"] * np.cos(th),
-                                  a["circle_center_n_m"] + a["circle_radius_m"] * np.sin(th), np.zeros(n), origin)
+    """The target curve (any closed curve; the name stays for the circle it was first)."""
+    e, nn = curve_of(ds).points(n)
+    lat, lon, _ = enu_to_geodetic(e, nn, np.zeros(n), origin)
     return " ".join(f"{x:.7f},{y:.7f},0" for x, y in zip(lon, lat))
 
 
@@ -142,7 +142,7 @@ def kml_text(ds: xr.Dataset) -> str:
             f"<coordinates>{coords}</coordinates></LineString></Placemark>",
         ]
     parts += [
-        "<Placemark><name>target circle</name>",
+        f"<Placemark><name>target {type(curve_of(ds)).__name__.lower()}</name>",
         f"<LineString><altitudeMode>clampToGround</altitudeMode><coordinates>{_circle_coords(ds, origin)}"
         "</coordinates></LineString></Placemark>",
         "</Document>",
@@ -175,8 +175,7 @@ def write_gif(ds: xr.Dataset, path, frame_dt_s: float = 2.0, fps: int = 8, dpi: 
     th = np.linspace(0, 2 * np.pi, 181)
     ax.plot(a["area_center_e_m"] + a["area_radius_m"] * np.cos(th), a["area_center_n_m"] + a["area_radius_m"] * np.sin(th),
             color="tab:red", lw=0.8, ls="--")
-    ax.plot(a["circle_center_e_m"] + a["circle_radius_m"] * np.cos(th),
-            a["circle_center_n_m"] + a["circle_radius_m"] * np.sin(th), color="k", lw=0.6)
+    ax.plot(*curve_of(ds).points(181), color="k", lw=0.6)
     lines = [ax.plot([], [], lw=1.0)[0] for _ in range(ds.sizes["aircraft"])]
     dots = [ax.plot([], [], "o", ms=5, color=ln.get_color())[0] for ln in lines]
     lim = a["area_radius_m"] * 1.05

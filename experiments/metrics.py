@@ -13,6 +13,7 @@ import numpy as np
 import xarray as xr
 from scipy.spatial import cKDTree
 
+from autopilot.curves import Circle, curve_from_params
 from formation.consensus import incidence_matrix, predicted_rates
 
 # measured rates are fitted on the linear, unsaturated part of each mode's decay
@@ -125,6 +126,22 @@ def last_rejoin(ds: xr.Dataset, engage_s: float) -> float | None:
     return t if t >= engage_s else None
 
 
+def curve_of(ds: xr.Dataset):
+    """The run's nominal curve (autopilot.curves); a circle from the circle_* attributes for runs saved
+    before curves were recorded."""
+    if "curve_json" in ds.attrs:
+        return curve_from_params(json.loads(ds.attrs["curve_json"]))
+    a = ds.attrs
+    return Circle((a["circle_center_e_m"], a["circle_center_n_m"]), a["circle_radius_m"])
+
+
+def curve_errors(ds: xr.Dataset) -> np.ndarray:
+    """Signed distance (m, positive outside) of each aircraft to its commanded curve, the nominal one
+    shifted by u_r (time x aircraft). The shift is radius_cmd_m - circle_radius_m (R + u_r - R)."""
+    shift = ds.radius_cmd_m.values - ds.attrs["circle_radius_m"]
+    return curve_of(ds).distance_m(ds.east_m.values, ds.north_m.values, shift)
+
+
 def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float) -> dict:
     """The summary.json metrics (SI units) of a saved run.
 
@@ -170,6 +187,11 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     def _max(x):
         return float(np.nanmax(x)) if x.size and np.any(np.isfinite(x)) else None
 
+    curve = curve_of(ds)
+    circle = isinstance(curve, Circle)
+    length = float(curve.length_m())
+    curve_err = np.abs(curve_errors(ds)[-1])[present] if t.size else np.zeros(0)
+
     out = {
         "status": a["status"],
         "model": a["model"],
@@ -185,7 +207,15 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         "convergence_time_s": convergence_time(t, err, t_ref, tol),
         "final_phase_error_max_rad": _max(np.abs(err[-1])) if err.shape[1] and t.size else 0.0,
         "final_phase_error_per_edge_rad": [float(v) for v in err_all[-1]] if t.size else [],
-        "final_radius_error_max_m": _max(np.abs(dist[-1] - ds.radius_cmd_m.values[-1])[present]) if t.size else None,
+        # a radius error means something on a circle only; final_curve_error_max_m holds for any curve
+        "final_radius_error_max_m": _max(np.abs(dist[-1] - ds.radius_cmd_m.values[-1])[present]) if t.size and circle
+        else None,
+        "curve_type": type(curve).__name__.lower(),
+        "curve_length_m": length,
+        "final_curve_error_max_m": _max(curve_err),
+        # the phase error as arc length along the curve: theta L / 2 pi
+        "final_phase_error_max_m": (_max(np.abs(err[-1])) or 0.0) * length / (2.0 * math.pi)
+        if err.shape[1] and t.size else 0.0,
         "max_distance_from_center_m": _max(dist[after][:, present[:]] if after.any() else dist[after]),
         "max_distance_from_area_center_m": _max(dist_area[after]),
         "left_area": bool(np.any(dist_area[after] > a["area_radius_m"])),

@@ -16,7 +16,12 @@ import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
+from experiments.metrics import curve_errors, curve_of  # noqa: E402
 from experiments.outputs import save_figure  # noqa: E402
+
+
+def curve_label(ds) -> str:
+    return f"target {type(curve_of(ds)).__name__.lower()}"
 
 
 def _engage_line(ax, ds):
@@ -45,11 +50,7 @@ def plot_trajectories(ds: xr.Dataset, ax=None):
         a["area_center_n_m"] + a["area_radius_m"] * np.sin(th),
         color="tab:red", lw=1.2, ls="--", label="allowed area",
     )
-    ax.plot(
-        a["circle_center_e_m"] + a["circle_radius_m"] * np.cos(th),
-        a["circle_center_n_m"] + a["circle_radius_m"] * np.sin(th),
-        color="k", lw=1.0, label="target circle",
-    )
+    ax.plot(*curve_of(ds).points(361), color="k", lw=1.0, label=curve_label(ds))
     for k, ac in enumerate(ds.aircraft.values):
         e, n = ds.east_m.values[:, k], ds.north_m.values[:, k]
         (line,) = ax.plot(e, n, lw=0.9, label=f"aircraft {ac}")
@@ -78,6 +79,10 @@ def plot_phase_errors(ds: xr.Dataset, ax=None):
     _shade_faults(ax, ds)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("phase error wrap(z - z*) (deg)")
+    # the same error as arc length along the curve: theta L / 2 pi
+    metres_per_deg = float(curve_of(ds).length_m()) / 360.0
+    ax.secondary_yaxis("right", functions=(lambda d: d * metres_per_deg, lambda m: m / metres_per_deg)).set_ylabel(
+        "arc length (m)")
     ax.set_title("phase error per edge")
     ax.legend(fontsize=8, ncol=2)
     ax.grid(alpha=0.3)
@@ -103,9 +108,31 @@ def _per_aircraft(ds, var, scale, ylabel, title, ax=None, ref=None):
 
 
 def plot_radius(ds, ax=None):
+    if curve_label(ds) != "target circle":  # the level set's shift, about the radius of the equal-length circle
+        return _per_aircraft(ds, "radius_cmd_m", lambda x: x, "L / 2 pi + u_r (m)", "commanded curve (shift u_r)", ax,
+                             ds.attrs["circle_radius_m"])
     return _per_aircraft(
         ds, "radius_cmd_m", lambda x: x, "commanded radius R + u_r (m)", "commanded radius", ax, ds.attrs["circle_radius_m"]
     )
+
+
+def plot_curve_error(ds, ax=None):
+    """Signed distance of each aircraft to its commanded curve (the nominal one shifted by u_r)."""
+    fig = None
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(8, 4))
+    t = ds.time.values
+    err = curve_errors(ds)
+    for k, ac in enumerate(ds.aircraft.values):
+        ax.plot(t, err[:, k], lw=1, label=f"aircraft {ac}")
+    ax.axhline(0.0, color="k", lw=0.8, ls="--")
+    _engage_line(ax, ds)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("distance to the commanded curve (m, + outside)")
+    ax.set_title(f"distance to the {curve_label(ds).removeprefix('target ')} shifted by u_r")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
 
 
 def plot_bank(ds, ax=None):
@@ -125,6 +152,7 @@ PLOTS = {
     "phase_errors.png": plot_phase_errors,
     "radius_cmd.png": plot_radius,
     "bank.png": plot_bank,
+    "curve_error.png": plot_curve_error,
 }
 DISTRIBUTED_PLOTS = {"neighbour_table.png": plot_table_size}
 
