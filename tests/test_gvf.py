@@ -7,16 +7,18 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from autopilot.curves import Circle, Ellipse
+from autopilot.curves import Circle, Ellipse, Racetrack
 from autopilot.gvf import GVFParams, desired_velocity, gvf_bank, turn_rate
 from fdm.kinematic import KinematicFleet, KinematicParams
 
-CURVES = [Circle((5.0, -3.0), 30.0), Ellipse((-2.0, 4.0), 45.0, 25.0, 0.6)]
+CURVES = [Circle((5.0, -3.0), 30.0), Ellipse((-2.0, 4.0), 45.0, 25.0, 0.6), Racetrack((1.0, -2.0), 25.0, 40.0, 0.5)]
 
 
 def points_on(curve, t):
     if isinstance(curve, Circle):
         return curve.center_en_m[0] + curve.radius_m * np.cos(t), curve.center_en_m[1] + curve.radius_m * np.sin(t)
+    if isinstance(curve, Racetrack):
+        return curve.points(t.size + 1)[0][:-1], curve.points(t.size + 1)[1][:-1]
     c, s = math.cos(curve.rotation_rad), math.sin(curve.rotation_rad)
     xr, yr = curve.a_m * np.cos(t), curve.b_m * np.sin(t)
     return curve.center_en_m[0] + c * xr - s * yr, curve.center_en_m[1] + s * xr + c * yr
@@ -38,7 +40,7 @@ def test_field_is_tangent_on_the_curve_and_circulates_as_s_says(curve, s):
 
 @settings(max_examples=40, deadline=None)
 @given(
-    st.floats(-80, 80), st.floats(-80, 80), st.sampled_from([+1, -1]), st.sampled_from([0, 1])
+    st.floats(-80, 80), st.floats(-80, 80), st.sampled_from([+1, -1]), st.sampled_from([0, 1, 2])
 )
 def test_error_decays_along_the_field(x0, y0, s, which):
     curve = CURVES[which]
@@ -127,6 +129,18 @@ def test_tracks_an_ellipse():
     # phi ~ 2 sqrt(a b) * distance near the curve: require ~0.2 m
     dist = np.abs(ev.phi) / np.hypot(ev.gx, ev.gy)
     assert np.max(dist) < 0.3
+
+
+@pytest.mark.parametrize("s", [+1, -1])
+def test_tracks_a_racetrack_through_the_curvature_steps(s):
+    """The feed-forward steps with the curvature at the joins (0 -> 1/r); an instant-bank unicycle
+    follows it within centimetres, both ways round."""
+    rt = Racetrack((10.0, -5.0), 25.0, 50.0, 0.4)
+    track = fly(rt, s, T=150.0)
+    d = rt.distance_m(track[-1000:, 0], track[-1000:, 1])
+    assert np.max(np.abs(d)) < 0.1
+    th = np.unwrap(rt.phase_rad(track[-1000:, 0], track[-1000:, 1]), axis=0)
+    assert np.all(np.sign(th[-1] - th[0]) == -s)
 
 
 @pytest.mark.parametrize("s", [+1, -1])
