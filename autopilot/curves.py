@@ -146,14 +146,16 @@ class Circle(_ClosedCurve):
         return {"type": "circle", "center_en_m": list(self.center_en_m), "radius_m": self.radius_m}
 
 
-def _ellipse_foot(x, y, a, b, iterations: int = 80):
+def _ellipse_foot(x, y, a, b, iterations: int = 36, newton: int = 3):
     """Nearest point (xf, yf) of the ellipse (x/a)^2 + (y/b)^2 = 1 to (x, y), vectorised.
 
     D. Eberly's robust method ("Distance from a point to an ellipse, an ellipsoid, or a
     hyperellipsoid", Geometric Tools, 2013): in the first quadrant with e0 >= e1 the foot is
     x_i = r_i y_i / (s + r_i) for the unique root s of F(s) = sum (r_i z_i / (s + r_i))^2 - 1 on a
-    bracket found in closed form, located here by a fixed number of bisections (80 halve the bracket
-    below double precision). Points on (or within 1e-9 e1 of) the major axis are handled apart.
+    bracket found in closed form, located here by 36 bisections (the bracket shrinks by 7e-11) and
+    finished by 3 Newton steps kept inside the bracket (quadratic: to rounding; ~1e-15 relative, down
+    to ~1e-6 m within 1e-7 m of the major axis inside the evolute, where the root nears the pole at
+    s = -1). Points on (or within 1e-9 e1 of) the major axis are handled apart.
     """
     x, y, a, b = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (x, y, a, b)))
     swap = b > a  # work with e0 >= e1
@@ -173,6 +175,12 @@ def _ellipse_foot(x, y, a, b, iterations: int = 80):
             lo = np.where(pos, mid, lo)
             hi = np.where(pos, hi, mid)
         s = 0.5 * (lo + hi)
+        # F is convex and decreasing on the bracket: Newton steps, kept inside it, finish the job
+        for _ in range(newton):
+            q0, q1 = n0 / (s + r0), z1 / (s + 1.0)
+            f = q0 * q0 + q1 * q1 - 1.0
+            df = -2.0 * (q0 * q0 / (s + r0) + q1 * q1 / (s + 1.0))
+            s = np.clip(s - f / df, lo, hi)
         f0, f1 = r0 * y0 / (s + r0), y1 / (s + 1.0)
         # on the major axis (y1 = 0): the foot leaves the axis when the point is inside the evolute
         denom = e0 * e0 - e1 * e1
@@ -180,7 +188,7 @@ def _ellipse_foot(x, y, a, b, iterations: int = 80):
         inside = xde < 1.0
         a0 = np.where(inside, e0 * xde, e0)
         a1 = np.where(inside, e1 * np.sqrt(np.maximum(0.0, 1.0 - xde * xde)), 0.0)
-    # within 1e-9 of the major axis the root s -> -1 is lost to rounding in s + 1; the on-axis foot
+    # within 1e-9 e1 of the major axis the root s -> -1 is lost to rounding in s + 1; the on-axis foot
     # is then exact to ~1e-9 e1
     on_axis = z1 < 1e-9
     f0, f1 = np.where(on_axis, a0, f0), np.where(on_axis, a1, f1)

@@ -107,7 +107,7 @@ def test_measured_rates_match_the_linearisation_on_curves(kind, direction):
         "name": "linear", "duration_s": 150.0, "dt_s": 0.02, "log_dt_s": 0.1, "trajectory": traj,
         "guidance": {"ke": 1e-3, "kd": 1.0, "max_bank_deg": 40},
         "formation": {"mode": "matrix", "engage_s": 0.0, "gain_m_per_rad": 2.0, "max_radius_change_m": 8.0,
-                      "period_s": 0.02, "graph": {"edges": [[1, 2], [2, 3]]}},
+                      "period_s": 0.1, "graph": {"edges": [[1, 2], [2, 3]]}},
         "aircraft": [_on_curve(curve, i + 1, th, direction, 40.0 + 10 * i) for i, th in enumerate([0.3, 0.0, -0.1])],
     })
     s = summarize(simulate(cfg).dataset, 8.0, 2.0)
