@@ -193,3 +193,25 @@ def test_curve_config_errors_name_the_field(override, needle):
         load_config(CONFIGS / "imav2017.yaml", override)
     assert str(err.value).startswith(needle)
     assert "\n" not in str(err.value)
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_ideal_radio_matches_the_matrix_form_on_curves(name):
+    """As on the circle: no loss, no latency, exact GPS every tick, one-tick task and guidance; the nodes'
+    arc-length phases from their fixes (and their 2 pi V / L prediction) reproduce the oracle's.
+
+    What remains is the one tick a message takes. The prediction advances it at the nominal 2 pi V / L,
+    but on a shifted level set the projection moves faster or slower where the curve bends (r / (r + u)
+    on the racetrack's half circles: 1.47 on the innermost, u = -8 m). Measured: ellipse 1.4e-3 rad and
+    0.04 m; racetrack 7.1e-3 rad and 0.24 m, which shrink to 8e-4 rad and 0.06 m with max_radius_change_m
+    = 4 m and grow to 9e-3 rad and 1.9 m without the prediction.
+    """
+    ideal = ["formation.period_s=0.02", "guidance.rate_hz=50.0", "duration_s=100",
+             "network={latency_s: 0.0, jitter_s: 0.0, loss: 0.0, max_rate_hz: 1000.0}",
+             "gps={rate_hz: 50.0, noise_m: 0.0, latency_s: 0.0, velocity_noise_mps: 0.0}",
+             "formation.graph.desired_phase_deg=[120,120]"]
+    dist = simulate(load_config(CONFIGS / f"{name}.yaml", [*ideal, "formation.mode=distributed"])).dataset
+    mat = simulate(load_config(CONFIGS / f"{name}.yaml", [*ideal, "formation.mode=matrix"])).dataset
+    assert np.max(np.abs(dist.edge_error_rad.values - mat.edge_error_rad.values)) < 1e-2
+    assert np.max(np.hypot(dist.east_m - mat.east_m, dist.north_m - mat.north_m)) < 0.4
+    assert np.max(np.abs(dist.edge_error_rad.values[-1])) < 1e-3
