@@ -96,10 +96,11 @@ def test_measured_rates_match_the_linearisation_on_curves(kind, direction):
 
     Slow formation (k = 2 m/rad), matrix form, aircraft on the curve. As on the circle, the guidance's lag
     (tau ~ 2.5 s) speeds the loop up by ~(1 + tau rate): +4 % and +11 % on the ellipse (measured +3 % and
-    +11-15 %). On the racetrack u changes the phase rate on the half circles only (the straights of a
-    parallel curve are as long as the nominal ones), so the coupling comes in steps twice a lap (23 s);
-    the mean over a lap is the linear rate, and a fit over a few laps scatters about it: measured
-    -5 to +2 % (slow mode) and -16 to +19 % (fast), against +3 % and +10 % from the lag.
+    +11-16 %). On the racetrack u changes the phase rate on the half circles only (the straights of a
+    parallel curve are as long as the nominal ones), so each aircraft's coupling comes in steps twice a lap
+    (23 s) and, the aircraft being at different places, the steps mix the two modes: the slow mode keeps the
+    linear rate on average (measured -5 to +2 %; sampled once a lap, -4 to +7 % over two sets of starts),
+    the fast one is fed by the slow one and scatters (-16 to +19 % here; down to -46 % from other starts).
     """
     traj = {**TRAJECTORIES[kind], "direction": direction}
     curve = TrajectoryConfig(**traj).curve()
