@@ -345,7 +345,8 @@ class Racetrack(_ClosedCurve):
         b2 = b1 + 2.0 * l
         b3 = b2 + math.pi * r
         b4 = b3 + 2.0 * l
-        alpha = np.where(sig <= b1, sig / r, np.where(sig <= b3, 0.5 * math.pi + (sig - b2) / r, -0.5 * math.pi + (sig - b4) / r))
+        alpha = np.where(sig <= b1, sig / r,
+                         np.where(sig <= b3, 0.5 * math.pi + (sig - b2) / r, -0.5 * math.pi + (sig - b4) / r))
         on_arc = (sig <= b1) | ((sig > b2) & (sig <= b3)) | (sig > b4)
         end = np.where((sig > b2) & (sig <= b3), -l, l)
         xr = np.where(on_arc, end + r * np.cos(alpha), np.where(sig <= b2, l - (sig - b1), -l + (sig - b3)))

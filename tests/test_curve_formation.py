@@ -11,11 +11,12 @@ from autopilot.curves import Ellipse, Racetrack
 from autopilot.gvf import GVFParams, gvf_bank
 from experiments.cli import main
 from experiments.config import ConfigError, TrajectoryConfig, load_config, parse_config
+from experiments.export import kml_text
 from experiments.metrics import summarize
 from experiments.outputs import read_dataset
 from experiments.runner import simulate
 from fdm.kinematic import KinematicFleet, KinematicParams
-from formation.node import FormationNode, Message, NodeSettings, OwnSense, Kind
+from formation.node import FormationNode, Kind, Message, NodeSettings, OwnSense
 
 from .conftest import CONFIGS
 
@@ -65,7 +66,8 @@ def test_curve_scenarios_converge_spaced_by_arc_length_kinematic(name, offsets):
 @pytest.mark.parametrize("offsets", list(OFFSETS))
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_curve_scenarios_converge_spaced_by_arc_length_sixdof(name, offsets):
-    cfg = load_config(CONFIGS / f"{name}.yaml", [f"formation.graph.desired_phase_deg={OFFSETS[offsets]}", "model=jsbsim"])
+    cfg = load_config(CONFIGS / f"{name}.yaml",
+                      [f"formation.graph.desired_phase_deg={OFFSETS[offsets]}", "model=jsbsim"])
     ds = simulate(cfg).dataset
     s = summarize(ds, cfg.formation.max_radius_change_m, cfg.formation.gain_m_per_rad)
     _check_formation(cfg, ds, s, OFFSETS[offsets])
@@ -129,7 +131,8 @@ def test_arc_length_phase_advances_uniformly_where_the_polar_angle_does_not():
     ell = Ellipse((4.0, -3.0), 45.0, 25.0, 0.5)
     s_dir = 1
     e0, n0 = ell.points(5)
-    fleet = KinematicFleet(KinematicParams(max_bank_rad=math.radians(45)), [e0[0]], [n0[0]], [0.0], [0.5 - math.pi / 2], 11.0)
+    fleet = KinematicFleet(KinematicParams(max_bank_rad=math.radians(45)), [e0[0]], [n0[0]], [0.0],
+                           [0.5 - math.pi / 2], 11.0)
     p = GVFParams(ke=1e-3, kd=1.0, max_bank_rad=math.radians(45), direction=s_dir)
     dt, phase, polar, t = 0.02, [], [], []
     for k in range(int(60 / dt)):
@@ -170,17 +173,15 @@ def test_node_on_a_curve_takes_its_phase_from_its_fix_and_predicts_at_2_pi_v_ove
 
 def test_a_curve_run_writes_curve_metrics_plots_and_exports(tmp_path):
     out = tmp_path / "run"
-    assert main(["run", str(CONFIGS / "imav2017_racetrack.yaml"), "--out", str(out), "--quiet", "--set", "duration_s=40"]) == 0
+    assert main(["run", str(CONFIGS / "imav2017_racetrack.yaml"), "--out", str(out), "--quiet",
+                 "--set", "duration_s=40"]) == 0
     s = json.loads((out / "summary.json").read_text())
     assert s["curve_type"] == "racetrack" and s["curve_length_m"] == pytest.approx(2 * math.pi * 25 + 100)
     assert s["final_radius_error_max_m"] is None and s["final_curve_error_max_m"] is not None
-    assert s["final_phase_error_max_m"] == pytest.approx(s["final_phase_error_max_rad"] * s["curve_length_m"] / (2 * math.pi))
+    arc = s["final_phase_error_max_rad"] * s["curve_length_m"] / (2 * math.pi)
+    assert s["final_phase_error_max_m"] == pytest.approx(arc)
     assert (out / "plots" / "curve_error.png").stat().st_size > 0
-    ds = read_dataset(out / "timeseries.nc")
-    from experiments.export import kml_text
-
-    kml = kml_text(ds)
-    assert "<name>target racetrack</name>" in kml
+    assert "<name>target racetrack</name>" in kml_text(read_dataset(out / "timeseries.nc"))
 
 
 @pytest.mark.parametrize("override, needle", [

@@ -67,11 +67,13 @@ def test_racetrack_phi_is_c1_at_the_joins_and_its_hessian_steps_with_the_curvatu
     rt = Racetrack((0.0, 0.0), 20.0, 40.0, 0.0)
     y = np.array([-26.0, -20.0, 3.0, 20.0, 25.0])
     for x_join in (20.0, -20.0):
-        inner, outer = rt.evaluate(np.full(5, x_join - 1e-9 * np.sign(x_join)), y), rt.evaluate(np.full(5, x_join + 1e-9 * np.sign(x_join)), y)
+        step = 1e-9 * np.sign(x_join)
+        inner, outer = rt.evaluate(np.full(5, x_join - step), y), rt.evaluate(np.full(5, x_join + step), y)
         np.testing.assert_allclose([inner.phi, inner.gx, inner.gy], [outer.phi, outer.gx, outer.gy], atol=1e-7)
         # straights: 2 n n^T with n north; half circles: 2 I (the circle's)
         np.testing.assert_array_equal([inner.hxx, inner.hxy, inner.hyy], [np.zeros(5), np.zeros(5), np.full(5, 2.0)])
-        np.testing.assert_array_equal([outer.hxx, outer.hxy, outer.hyy], [np.full(5, 2.0), np.zeros(5), np.full(5, 2.0)])
+        np.testing.assert_array_equal([outer.hxx, outer.hxy, outer.hyy],
+                                      [np.full(5, 2.0), np.zeros(5), np.full(5, 2.0)])
     # with no straights it is the circle, value for value
     circle, disc = Circle((1.0, -2.0), 30.0), Racetrack((1.0, -2.0), 30.0, 0.0, 0.7)
     x, yy = np.random.default_rng(2).uniform(-60, 60, (2, 50))
