@@ -38,10 +38,10 @@ from experiments.config import ConfigError, apply_override, config_to_yaml, pars
 from experiments.outputs import read_dataset, write_json, write_text
 
 ROW_FILE = "row.json"
-ROW_VERSION = 2  # bump when study_metrics changes: saved runs then get their rows recomputed, not rerun
+ROW_VERSION = 3  # bump when study_metrics changes: saved runs then get their rows recomputed, not rerun
 METRICS = (
     "status", "convergence_time_s", "convergence_time_2tol_s", "final_phase_error_max_rad", "phase_error_band_rad", "radius_error_band_m",
-    "bank_saturated_s", "max_distance_from_center_m", "left_area", "energy_used_wh",
+    "curve_error_band_m", "bank_saturated_s", "max_distance_from_center_m", "left_area", "energy_used_wh",
 )
 
 
@@ -416,7 +416,8 @@ PLOT_METRICS = {
     "convergence_time_s": ("convergence time after engage (s)", 1.0),
     "convergence_time_2tol_s": ("convergence to twice the tolerance (s)", 1.0),
     "phase_error_band_rad": ("steady-state phase-error band (deg)", 180.0 / math.pi),
-    "radius_error_band_m": ("steady-state radius-error band (m)", 1.0),
+    # the distance to the commanded curve: on a circle the radius-error band, and defined on any curve
+    "curve_error_band_m": ("steady-state distance to the curve (m)", 1.0),
     "bank_saturated_s": ("time at the bank limit after engage (s)", 1.0),
     "energy_used_wh": ("energy per aircraft (Wh, 6-DOF)", 1.0),
 }
