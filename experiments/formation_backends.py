@@ -98,10 +98,12 @@ class MatrixFormation:
         self.engage_tick = _engage_tick(cfg)
         self.every = cfg.ticks(cfg.formation.period_s)
         self.center = cfg.trajectory.center_en_m
+        self.curve = cfg.trajectory.curve()
+        self.r_ref = cfg.trajectory.reference_radius_m
         self.u_r = np.zeros(n)
         self.target_e = np.full(n, float(self.center[0]))
         self.target_n = np.full(n, float(self.center[1]))
-        self.target_r = np.full(n, cfg.trajectory.radius_m)
+        self.target_r = np.full(n, self.r_ref)
         self.away = np.zeros(n, dtype=bool)
         self.gps_ok = np.ones(n, dtype=bool)
 
@@ -111,9 +113,9 @@ class MatrixFormation:
     def update(self, tick: int, st) -> None:
         if not self.cfg.formation.enabled or tick < self.engage_tick or (tick - self.engage_tick) % self.every:
             return
-        theta = np.arctan2(st.north_m - self.center[1], st.east_m - self.center[0])
+        theta = self.curve.phase_rad(st.east_m, st.north_m)
         self.u_r = self.consensus.radius_correction(theta)
-        np.add(self.cfg.trajectory.radius_m, self.u_r, out=self.target_r)
+        np.add(self.r_ref, self.u_r, out=self.target_r)
 
     def table_sizes(self, tick: int) -> np.ndarray:
         """The matrix form has no neighbour tables: nothing is heard, so nothing is logged (NaN)."""
@@ -140,18 +142,20 @@ class DistributedFormation:
         self.engage_tick = _engage_tick(cfg)
         self.every = cfg.ticks(f.period_s)
         self.center = cfg.trajectory.center_en_m
-        R = cfg.trajectory.radius_m
+        R = cfg.trajectory.reference_radius_m
+        curve = cfg.trajectory.curve()
         settings = NodeSettings(
             center_en_m=tuple(self.center),
             radius_m=R,
             direction=cfg.trajectory.direction_sign,
-            gain_m_per_rad=f.gain_m_per_rad,
+            gain_m_per_rad=f.gain_m_per_rad * curve.gain_scale(),
             max_radius_change_m=f.max_radius_change_m,
             timeout_s=f.timeout_s,
             send_requires_fix=f.send_requires_fix,
             predict_phase=f.predict_phase,
             phase_rate=f.phase_rate,
             phase_quantum_rad=math.radians(f.phase_quantum_deg),
+            curve=None if cfg.trajectory.type == "circle" else curve,
         )
         neighbours: dict[int, dict[int, float]] = {a: {} for a in self.ids}
         for (i, j), z in zip(cfg.graph_edges, cfg.desired_phase_rad()):
@@ -242,7 +246,7 @@ class DistributedFormation:
             self.nodes[self.index[msg.dst]].receive(msg, t)
         if not self.cfg.formation.enabled or tick < self.engage_tick:
             return
-        gps, R = self.gps, self.cfg.trajectory.radius_m
+        gps, R = self.gps, self.cfg.trajectory.reference_radius_m
         for k in self.clock.due(tick).tolist():
             node = self.nodes[k]
             if self.away[k]:
@@ -295,11 +299,11 @@ class DistributedFormation:
                 ages[(a, b)] = expected_age_s(window[a], tasks[b][ok], stamps_at(tasks[b][ok]), dt,
                                               net.latency_s, net.jitter_s, loss)
         if f.predict_phase:
-            rate_hat = "exact" if f.phase_rate == "sender" else -cfg.trajectory.direction_sign * cfg.aircraft[0].airspeed_mps / cfg.trajectory.radius_m
+            rate_hat = "exact" if f.phase_rate == "sender" else -cfg.trajectory.direction_sign * cfg.aircraft[0].airspeed_mps / cfg.trajectory.reference_radius_m
         else:
             rate_hat = None
         z, omega = predicted_bias(cfg.edge_indices(), n, cfg.desired_phase_rad(), ages, own,
-                                  float(np.mean([a.airspeed_mps for a in cfg.aircraft])), cfg.trajectory.radius_m,
+                                  float(np.mean([a.airspeed_mps for a in cfg.aircraft])), cfg.trajectory.reference_radius_m,
                                   f.gain_m_per_rad, cfg.trajectory.direction_sign, rate_hat)
         return {
             "predicted_phase_bias_rad": [float(v) for v in z],

@@ -55,6 +55,9 @@ class NodeSettings:
     predict_phase: bool = True  # advance phases by their age (own fix and neighbours') to the task time
     phase_rate: str = "sender"  # sender: each neighbour at the rate it sent; still_air: -s V_sensed / R
     phase_quantum_rad: float = 0.0  # resolution of theta on the air (Paparazzi: int16 tenths of a degree)
+    # a closed curve (autopilot.curves: phase_rad, orbital_rate_rps) whose arc-length phase replaces the
+    # polar angle; None: the circle of center_en_m and radius_m
+    curve: object = None
 
 
 @dataclass
@@ -89,6 +92,9 @@ class TaskOutput:
     outbox: list[Message] = field(default_factory=list)
 
 
+_RATE_STEP_S = 0.1  # a tenth of a second of the motion: well inside any curve's radius at 11 m/s
+
+
 def _wrap(a: float) -> float:
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
@@ -117,11 +123,25 @@ class FormationNode:
 
     # --- the phase from the aircraft's own position and the curve (a circle here) ---
     def phase_of(self, east_m: float, north_m: float) -> float:
+        curve = self.settings.curve
+        if curve is not None:  # arc-length phase 2 pi s / L on the curve
+            return float(curve.phase_rad(east_m, north_m))
         c = self.settings.center_en_m
         return math.atan2(north_m - c[1], east_m - c[0])
 
+    def still_air_rate(self, airspeed_mps: float) -> float:
+        """The nominal orbital rate at this airspeed: theta decreases when circling clockwise (rad/s)."""
+        st = self.settings
+        if st.curve is not None:
+            return -st.direction * st.curve.orbital_rate_rps(airspeed_mps)
+        return -st.direction * airspeed_mps / st.radius_m
+
     def phase_rate_of(self, east_m: float, north_m: float, vel_e_mps: float, vel_n_mps: float) -> float:
         """d theta / dt of a point moving at this ground velocity (rad/s)."""
+        if self.settings.curve is not None:  # along a curve: the phase change over a short step of the motion
+            h = _RATE_STEP_S
+            ahead = self.phase_of(east_m + vel_e_mps * h, north_m + vel_n_mps * h)
+            return _wrap(ahead - self.phase_of(east_m, north_m)) / h
         c = self.settings.center_en_m
         de, dn = east_m - c[0], north_m - c[1]
         r2 = de * de + dn * dn
@@ -170,7 +190,7 @@ class FormationNode:
         theta_i = self.phase_of(own.east_m, own.north_m)
         self.theta_rad = theta_i
         rate_i = self.phase_rate_of(own.east_m, own.north_m, own.vel_e_mps, own.vel_n_mps)
-        still_air = -st.direction * own.airspeed_mps / st.radius_m  # theta decreases when circling clockwise
+        still_air = self.still_air_rate(own.airspeed_mps)
         sender = st.phase_rate == "sender"
         theta_now = theta_i
         if st.predict_phase:
