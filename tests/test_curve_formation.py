@@ -111,6 +111,7 @@ def test_measured_rates_match_the_linearisation_on_curves(kind, direction):
         "guidance": {"ke": 1e-3, "kd": 1.0, "max_bank_deg": 40},
         "formation": {"mode": "matrix", "engage_s": 0.0, "gain_m_per_rad": 2.0, "max_radius_change_m": 8.0,
                       "period_s": 0.1, "graph": {"edges": [[1, 2], [2, 3]]}},
+        "sensors": {"navigation": "truth"},  # the law's linearisation, on ideal navigation (as on the circle)
         "aircraft": [_on_curve(curve, i + 1, th, direction, 40.0 + 10 * i) for i, th in enumerate([0.3, 0.0, -0.1])],
     })
     s = summarize(simulate(cfg).dataset, 8.0, 2.0)
@@ -158,7 +159,7 @@ def test_node_on_a_curve_takes_its_phase_from_its_fix_and_predicts_at_2_pi_v_ove
     rt = Racetrack((0.0, 0.0), 25.0, 50.0, 0.3)
     s_dir, k, V = 1, 10.0, 11.0
     st = NodeSettings(center_en_m=(0.0, 0.0), radius_m=rt.equivalent_radius_m(), direction=s_dir, gain_m_per_rad=k,
-                      max_radius_change_m=50.0, curve=rt)
+                      max_radius_change_m=50.0, curve=rt, phase_rate="still_air")
     node = FormationNode(1, st, {2: 0.0})
     e, n = rt.points(9)
     node.receive(Message(2, 1, Kind.THETA, stamp_s=9.5, theta_rad=0.4), now_s=9.6)
@@ -217,3 +218,20 @@ def test_ideal_radio_matches_the_matrix_form_on_curves(name):
     assert np.max(np.abs(dist.edge_error_rad.values - mat.edge_error_rad.values)) < 1e-2
     assert np.max(np.hypot(dist.east_m - mat.east_m, dist.north_m - mat.north_m)) < 0.4
     assert np.max(np.abs(dist.edge_error_rad.values[-1])) < 1e-3
+
+
+def test_node_on_a_curve_measures_its_own_phase_rate_from_its_gps_velocity():
+    """The sender-rate prediction on a curve: a fix moving along the racetrack at V advances at 2 pi V / L."""
+    rt = Racetrack((0.0, 0.0), 25.0, 50.0, 0.3)
+    V = 11.0
+    e, n = rt.points(3600)
+    for s_dir in (1, -1):
+        st = NodeSettings(center_en_m=(0.0, 0.0), radius_m=rt.equivalent_radius_m(), direction=s_dir,
+                          gain_m_per_rad=10.0, max_radius_change_m=8.0, curve=rt)
+        node = FormationNode(1, st, {})
+        for i in (100, 700, 1300, 2500):  # on the half circles and on the straights
+            te, tn = e[i + 1] - e[i - 1], n[i + 1] - n[i - 1]  # counter-clockwise tangent
+            norm = math.hypot(te, tn)
+            ve, vn = -s_dir * V * te / norm, -s_dir * V * tn / norm
+            rate = node.phase_rate_of(float(e[i]), float(n[i]), ve, vn)
+            assert rate == pytest.approx(-s_dir * 2 * math.pi * V / rt.length_m(), rel=2e-3)
