@@ -204,7 +204,7 @@ def test_big_fleet_plots_have_no_per_aircraft_legend_and_summarise_the_phase_err
     fig = plots.plot_radius(ds)
     assert not any(t.get_text().startswith("aircraft ") for t in fig.axes[0].get_legend().get_texts())
     plt.close(fig)
-    assert len(plots.write_plots(ds, tmp_path)) == 5
+    assert len(plots.write_plots(ds, tmp_path)) == 6  # with curve_error.png
     small = _big_dataset(3)
     fig = plots.plot_trajectories(small)
     assert sum(t.get_text().startswith("aircraft ") for t in fig.axes[0].get_legend().get_texts()) == 3

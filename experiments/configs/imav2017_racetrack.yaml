@@ -26,8 +26,10 @@ formation:
   # level sets are parallel (L + 2 pi u), so the gain needs no scaling; 15 rather than the circle's 10
   # because the longer lap slows the consensus by (30 / 40.9)^2
   gain_m_per_rad: 15.0
-  # the innermost level set turns at 17 m: 36 deg of bank at 11 m/s
-  max_radius_change_m: 8.0
+  # the innermost level set turns at 19 m: 33 deg of bank at 11 m/s, which leaves the 6-DOF wing 7 deg
+  # below the 40 deg limit for the overshoot where the curvature steps at a join (with 8 m: 17 m, 36 deg,
+  # and the wing sat at the limit on every half circle, so the splay's edges kept +-0.05 rad)
+  max_radius_change_m: 6.0
   period_s: 0.5
   convergence_tol_rad: 0.05
   graph:
