@@ -257,6 +257,15 @@ _REPORT_ROWS = [
 ]
 
 
+def _turbulence_air(cfg: Config) -> str | None:
+    t = cfg.wind.turbulence
+    if t is None:
+        return None
+    if t.source == "jsbsim":
+        return f"JSBSim's own Dryden, {t.correlation}, 6-DOF only"
+    return f"one field, {t.correlation}, both models"
+
+
 def report_markdown(name: str, result: dict, plots: list[str]) -> str:
     k, j, d = result["kinematic"], result["jsbsim"], result["difference"]
     lines = [
@@ -265,7 +274,7 @@ def report_markdown(name: str, result: dict, plots: list[str]) -> str:
         f"Same config and seed; the kinematic model flies with a roll lag of {result['roll_tau_s']:.3f} s "
         f"({result['roll_tau_source']}). Steady wind {k['wind_speed_mps']:g} m/s"
         + (f" from {result['wind_from_deg']:g} deg" if k["wind_speed_mps"] else "")
-        + (f", {k['turbulence']} turbulence (6-DOF only)." if k["turbulence"] else "."),
+        + (f", {k['turbulence']} turbulence ({result.get('turbulence_air', '6-DOF only')})." if k["turbulence"] else "."),
         "",
         "| metric | kinematic | 6-DOF | 6-DOF - kinematic |",
         "|---|---|---|---|",
@@ -312,6 +321,7 @@ def compare(cfg: Config, out_dir, roll_tau_s: float | str | None = "match", prog
         "roll_tau_s": tau,
         "roll_tau_source": source,
         "wind_from_deg": cfg.wind.from_deg,
+        "turbulence_air": _turbulence_air(cfg),
         "kinematic": metrics["kinematic"],
         "jsbsim": metrics["jsbsim"],
         "difference": _difference(metrics["kinematic"], metrics["jsbsim"]),

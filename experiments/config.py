@@ -90,14 +90,41 @@ class FormationConfig(_Strict):
 
 
 class TurbulenceConfig(_Strict):
-    """MIL-F-8785C Dryden turbulence (6-DOF model only; the kinematic model sees the steady wind)."""
+    """MIL-F-8785C Dryden turbulence (docs/turbulence.md).
+
+    source ``field`` (default): one frozen field carried by the mean wind (fdm/turbulence.py), flown by
+    both models; ``jsbsim``: JSBSim's own Dryden filters, 6-DOF only (the kinematic model then sees the
+    steady wind), independent or identical only.
+    correlation ``spatial`` (default): every aircraft samples the one field at its position;
+    ``independent``: every aircraft its own draw (the uncorrelated bound); ``identical``: all get the
+    same gust sequence in time (the fully correlated bound).
+    """
 
     severity: Literal["light", "moderate", "severe"] = "light"
     windspeed_20ft_mps: NonNegFloat = 5.0
-    form: Literal["milspec", "tustin"] = "milspec"
-    # false: every aircraft draws its own gusts (uncorrelated, pessimistic for aircraft well inside one
-    # Dryden length scale); true: all draw the same gust sequence in time (fully correlated, optimistic)
-    shared: bool = False
+    form: Literal["milspec", "tustin"] = "milspec"  # JSBSim's filters (source jsbsim)
+    correlation: Literal["spatial", "independent", "identical"] = "spatial"
+    source: Literal["field", "jsbsim"] = "field"
+    # height (m above the origin) at which the field's sigma and L are taken; default: the fleet's
+    # mean initial altitude (JSBSim's own Dryden takes each aircraft's current height)
+    height_m: PosFloat | None = None
+    modes: Annotated[int, Field(ge=16, le=100_000)] = 1000  # Fourier modes per field component group
+
+    @model_validator(mode="before")
+    @classmethod
+    def _dropped_shared(cls, data):
+        if isinstance(data, dict) and "shared" in data:
+            raise ValueError("shared: replaced by correlation (shared: true is correlation: identical, "
+                             "shared: false is correlation: independent)")
+        return data
+
+    @model_validator(mode="after")
+    def _source(self):
+        if self.source == "jsbsim" and self.correlation == "spatial":
+            raise ValueError("correlation: spatial needs source field (JSBSim's own Dryden has no space in it)")
+        if self.height_m is not None and self.height_m > 1000.0 * 0.3048:
+            raise ValueError(f"height_m: the low-altitude model holds below 304.8 m (got {self.height_m})")
+        return self
 
     @property
     def severity_index(self) -> int:
@@ -188,6 +215,9 @@ class AircraftConfig(_Strict):
 
 class KinematicConfig(_Strict):
     roll_tau_s: NonNegFloat = 0.0  # first-order roll lag; 0 = instant bank
+    # gusts only: the air-relative speed takes a change in the wind at once and returns to the setpoint
+    # with this time constant (the 6-DOF airspeed hold: 1 / autopilot.speed_wn)
+    airspeed_tau_s: PosFloat = 1.25
 
 
 class OriginConfig(_Strict):
@@ -301,7 +331,19 @@ class Config(_Strict):
             raise ValueError("faults: need formation.mode distributed (the matrix form has no radio or GPS)")
         if any(f.kind == "leave" for f in self.faults) and self.trajectory.type != "circle":
             raise ValueError("faults: leave faults need a circle trajectory")
+        t = self.wind.turbulence
+        if t is not None and t.source == "field" and t.height_m is None and not 0.0 < self.turbulence_height_m <= 304.8:
+            raise ValueError(f"wind.turbulence.height_m: the fleet's mean altitude ({self.turbulence_height_m:g} m) is "
+                             "outside the low-altitude model (0-304.8 m): set height_m")
         return self
+
+    @property
+    def turbulence_height_m(self) -> float:
+        """Height at which the turbulence field's sigma and L are taken."""
+        t = self.wind.turbulence
+        if t is not None and t.height_m is not None:
+            return t.height_m
+        return sum(a.alt_m for a in self.aircraft) / len(self.aircraft)
 
     # --- derived, SI and radians ---
     @property

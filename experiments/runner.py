@@ -22,7 +22,7 @@ from autopilot.curves import Circle, Ellipse
 from autopilot.gvf import GVFParams, gvf_bank_on
 from experiments.config import Config, config_to_yaml
 from experiments.formation_backends import DistributedFormation, MatrixFormation, build_gps, faults_json
-from experiments.vehicles import SIXDOF_VARS, build_vehicles
+from experiments.vehicles import SIXDOF_VARS, WIND_VARS, build_vehicles
 from experiments.provenance import provenance_attrs
 from experiments.tuning import keep_heap_memory
 from formation.consensus import RadiusConsensus
@@ -120,7 +120,7 @@ def simulate(cfg: Config, progress: bool = False) -> RunResult:
     alt_sp = np.array([a.alt_m for a in cfg.aircraft])
     speed_sp = np.array([a.airspeed_mps for a in cfg.aircraft])
 
-    extra_vars = SIXDOF_VARS if cfg.model == "jsbsim" else {}
+    extra_vars = {**WIND_VARS, **(SIXDOF_VARS if cfg.model == "jsbsim" else {})}
     logs = {name: np.full((n_log, n_ac), np.nan) for name in {**AIRCRAFT_VARS, **extra_vars}}
     edge_log = np.full((n_log, n_edges), np.nan)
     bank_cmd = np.zeros(n_ac)

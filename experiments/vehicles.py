@@ -5,7 +5,10 @@ which holds altitude and airspeed exactly) and ``SixDofVehicles`` (one JSBSim wi
 each with its sensors and its autopilot: bank, altitude and airspeed setpoints -> elevons and
 throttle at the control rate). Both take ``step(bank_cmd, alt_sp, speed_sp)`` once per integration
 step and give ``state()`` (true ``FleetState``, for the logs, the GPS and the radio) and ``extras()``
-(model-specific logs). ``failure()`` says why a run must stop (ground strike, empty battery).
+(model-specific logs, and the total wind at each aircraft for both). ``failure()`` says why a run must
+stop (ground strike, empty battery). With turbulence from the shared field (``fdm.turbulence``) both
+models sample the same air at every tick: the kinematic model adds the gust to its wind triangle, the
+6-DOF model hands it to JSBSim's gust vector.
 """
 
 from __future__ import annotations
@@ -19,8 +22,25 @@ from autopilot.design import DesignTargets, coefficients_from_linear_model, desi
 from autopilot.loops import TECS, Autopilot, mix_elevons
 from experiments.config import Config
 from fdm.kinematic import FleetState, KinematicFleet, KinematicParams
+from fdm.turbulence import FleetAir, milspec_low_altitude
 
-STREAM_WING, STREAM_SENSORS = 3, 4
+STREAM_WING, STREAM_SENSORS, STREAM_AIR = 3, 4, 11
+
+WIND_VARS = {
+    "wind_e_mps": ("m s-1", "total wind at the aircraft (steady + gust), east"),
+    "wind_n_mps": ("m s-1", "total wind at the aircraft (steady + gust), north"),
+    "wind_u_mps": ("m s-1", "total wind at the aircraft (steady + gust), up"),
+}
+
+
+def build_air(cfg: Config) -> FleetAir | None:
+    """The shared turbulence field of the run (None without turbulence or with JSBSim's own)."""
+    t = cfg.wind.turbulence
+    if t is None or t.source != "field":
+        return None
+    scales = milspec_low_altitude(t.windspeed_20ft_mps, cfg.turbulence_height_m)
+    return FleetAir(scales, cfg.wind.en_mps, t.correlation, len(cfg.aircraft),
+                    np.random.SeedSequence(cfg.seed, spawn_key=(STREAM_AIR,)), t.modes)
 
 
 def initial_heading(course_rad: float, airspeed_mps: float, wind_en: tuple[float, float]) -> float:
@@ -44,15 +64,45 @@ class KinematicVehicles:
         )
         self.n = self.fleet.n
         self.dt_s = cfg.step_s
+        self._steady = wind
+        self._wind = {"wind_e_mps": np.full(self.n, wind[0]), "wind_n_mps": np.full(self.n, wind[1]),
+                      "wind_u_mps": np.zeros(self.n)}
+        self.air = build_air(cfg)
+        self._tick = 0
+        if self.air is not None:
+            self._v_set = self.fleet.airspeed_mps.copy()
+            self._dv = np.zeros(self.n)
+            self._gust_h = None
+            self._lag = math.exp(-self.dt_s / cfg.kinematic.airspeed_tau_s)
+            self._fly_air()
+
+    def _fly_air(self) -> None:
+        """Sample the field at every aircraft and fly it: the gust enters the wind triangle; the
+        air-relative speed takes a change of wind along the heading at once (the aircraft's inertia)
+        and returns to the setpoint with airspeed_tau_s (the airspeed hold). A steady wind changes nothing."""
+        f = self.fleet
+        g = self.air.gust(self._tick * self.dt_s, f.east_m, f.north_m, f.up_m)
+        if self._gust_h is not None:
+            de, dn = g[0] - self._gust_h[0], g[1] - self._gust_h[1]
+            self._dv = self._dv * self._lag - (de * f.heading_e + dn * f.heading_n)
+        self._gust_h = g[:2]
+        w = self._wind
+        w["wind_e_mps"][:] = self._steady[0] + g[0]
+        w["wind_n_mps"][:] = self._steady[1] + g[1]
+        w["wind_u_mps"][:] = g[2]
+        f.set_air(w["wind_e_mps"], w["wind_n_mps"], np.maximum(self._v_set + self._dv, 0.3 * self._v_set))
 
     def state(self) -> FleetState:
         return self.fleet.state()
 
     def step(self, bank_cmd, alt_sp, speed_sp) -> None:
         self.fleet.step(bank_cmd, self.dt_s)  # holds altitude and airspeed: perfect hold by construction
+        self._tick += 1
+        if self.air is not None:
+            self._fly_air()
 
     def extras(self) -> dict[str, np.ndarray]:
-        return {}
+        return self._wind
 
     def failure(self) -> str | None:
         return None
@@ -124,7 +174,8 @@ class SixDofVehicles:
         params = WingParams(model=j.aircraft, pack=j.pack, dt_s=self.fdm_dt_s, origin=GeodeticOrigin(*origin))
         we, wn = cfg.wind.en_mps
         t = cfg.wind.turbulence
-        turb = None if t is None else Turbulence(t.windspeed_20ft_mps, t.severity_index, t.form)
+        self.air = build_air(cfg)  # the shared field; JSBSim's own turbulence is off with it
+        turb = None if t is None or self.air is not None else Turbulence(t.windspeed_20ft_mps, t.severity_index, t.form)
         max_bank = math.radians(cfg.guidance.max_bank_deg)
         targets = DesignTargets(**cfg.autopilot.design_targets())
         self.wings, self.autopilots, self.noise, self.bias, self.gains = [], [], [], [], []  # gains: for inspection
@@ -134,8 +185,9 @@ class SixDofVehicles:
                     s.altitude_noise_m, s.airspeed_noise_mps, s.climb_rate_noise_mps)
         for i, a in enumerate(cfg.aircraft):
             tp, coeffs, gains = trimmed_design(j.aircraft, j.pack, a.airspeed_mps, origin, targets)
-            # one JSBSim seed per aircraft, or one for all when the turbulence is shared (same gusts in time)
-            seq = np.random.SeedSequence(cfg.seed, spawn_key=(STREAM_WING,) if t is not None and t.shared else (STREAM_WING, i))
+            # one JSBSim seed per aircraft, or one for all when its own turbulence is identical (same gusts in time)
+            identical = t is not None and t.correlation == "identical"
+            seq = np.random.SeedSequence(cfg.seed, spawn_key=(STREAM_WING,) if identical else (STREAM_WING, i))
             wing = JSBSimWing(params, wing_init(tp, a.east_m, a.north_m, a.alt_m, a.heading_rad, soc=j.initial_soc),
                               seed=int(seq.generate_state(1)[0] % 2**31), wind_enu_mps=(we, wn, 0.0), turbulence=turb)
             self.wings.append(wing)
@@ -150,7 +202,7 @@ class SixDofVehicles:
         n = self.n
         self._arr = {k: np.zeros(n) for k in ("east_m", "north_m", "up_m", "vel_e_mps", "vel_n_mps", "airspeed_mps",
                                               "heading_e", "heading_n", "bank_rad")}
-        self._extra = {k: np.zeros(n) for k in SIXDOF_VARS}
+        self._extra = {k: np.zeros(n) for k in {**SIXDOF_VARS, **WIND_VARS}}
         self._tick = 0
         self._failure: str | None = None
         a = self._arr
@@ -184,6 +236,7 @@ class SixDofVehicles:
             x["elevon_left_rad"][i], x["elevon_right_rad"][i] = s.elevon_left_rad, s.elevon_right_rad
             x["throttle"][i], x["rpm"][i], x["current_a"][i] = s.throttle, s.rpm, s.current_a
             x["voltage_v"][i], x["soc"][i], x["energy_used_j"][i] = s.voltage_v, s.soc, s.energy_drawn_j
+            x["wind_e_mps"][i], x["wind_n_mps"][i], x["wind_u_mps"][i] = w.wind_enu()
             if self._failure is None:
                 ac = self.cfg.aircraft[i].id
                 if s.ground_strike:
@@ -212,6 +265,11 @@ class SixDofVehicles:
         sd = self._sd
         n_sub = self.substeps
         banks, alts, speeds = np.asarray(bank_cmd).tolist(), np.asarray(alt_sp).tolist(), np.asarray(speed_sp).tolist()
+        if self.air is not None:  # the air at each aircraft now, held over the tick's FDM steps
+            a = self._arr
+            g = self.air.gust(self._tick * dt, a["east_m"], a["north_m"], a["up_m"]).T.tolist()
+            for w, (ge, gn, gu) in zip(self.wings, g):
+                w.set_gust_enu(ge, gn, gu)
         for i, (s, ap, w) in enumerate(zip(self._states, self.autopilots, self.wings)):
             e = self.noise[i].next()
             bp, bq, br = self.bias[i]
@@ -236,4 +294,5 @@ def build_vehicles(cfg: Config):
     return KinematicVehicles(cfg) if cfg.model == "kinematic" else SixDofVehicles(cfg)
 
 
-__all__ = ["build_vehicles", "KinematicVehicles", "SixDofVehicles", "SIXDOF_VARS", "initial_heading"]
+__all__ = ["build_vehicles", "build_air", "KinematicVehicles", "SixDofVehicles", "SIXDOF_VARS", "WIND_VARS",
+           "initial_heading"]

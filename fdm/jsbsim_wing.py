@@ -460,6 +460,38 @@ class JSBSimWing:
         """Clamp the airframe to the Earth (static thrust runs); everything else keeps running."""
         self._set("forces/hold-down", 1.0 if on else 0.0)
 
+    # ------------------------------------------------------------------ gusts (shared turbulence field)
+    _GUST = ("atmosphere/gust-north-fps", "atmosphere/gust-east-fps", "atmosphere/gust-down-fps")
+    _TOTAL_WIND = ("atmosphere/total-wind-north-fps", "atmosphere/total-wind-east-fps",
+                   "atmosphere/total-wind-down-fps")
+
+    def _wind_nodes(self):
+        nodes = self.__dict__.get("_gust_nodes")
+        if nodes is None:  # looked up on first use: JSBSim would create a misspelt property silently
+            pm = self._fdm.get_property_manager()
+            missing = [n for n in self._GUST + self._TOTAL_WIND if not pm.hasNode(n)]
+            if missing:
+                raise PropertyError(f"model {self.params.model!r} lacks JSBSim properties: {missing}")
+            nodes = self._gust_nodes = ([pm.get_node(n).set_double_value for n in self._GUST],
+                                        [pm.get_node(n).get_double_value for n in self._TOTAL_WIND])
+        return nodes
+
+    def set_gust_enu(self, east_mps: float, north_mps: float, up_mps: float) -> None:
+        """Gust (m/s, ENU) on top of the steady wind from the next step on, held until set again.
+
+        JSBSim adds its gust vector to the wind (and to its own turbulence, off when the gust comes
+        from a shared field) in every step; rotary gusts cannot be set (p/q/r-turb are read-only).
+        """
+        sn, se, sd = self._wind_nodes()[0]
+        sn(north_mps / FT)
+        se(east_mps / FT)
+        sd(-up_mps / FT)
+
+    def wind_enu(self) -> tuple[float, float, float]:
+        """Total wind JSBSim applies at the aircraft (steady + gust + its own turbulence), m/s ENU."""
+        gn, ge, gd = self._wind_nodes()[1]
+        return (ge() * FT, gn() * FT, -gd() * FT)
+
     # ------------------------------------------------------------------ controls
     def set_elevons(self, left: float, right: float) -> None:
         """Elevon commands, normalised -1..1, positive = trailing edge up."""

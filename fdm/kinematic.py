@@ -3,7 +3,8 @@
 Owns the fleet state as flat NumPy arrays (one entry per aircraft) and its exact-arc integration.
 Input is a bank-angle command; the turn rate is the coordinated-turn rate g tan(phi) / V_a, with an
 optional first-order roll lag so that the model can be matched to the 6-DOF aircraft. Altitude and
-airspeed are held. Wind is steady and uniform: ground velocity = V_a m(psi) + w.
+airspeed are held. Wind is uniform, ground velocity = V_a m(psi) + w, and steady unless ``set_air``
+gives each aircraft its own wind and airspeed (gusts) before a step.
 
 Frames: local ENU in metres; psi (heading) is the ENU angle counter-clockwise from east. Bank is
 positive right wing down, as in JSBSim and in the air: a positive bank turns clockwise, so
@@ -135,6 +136,21 @@ class KinematicFleet:
             bank_rad=self.bank_rad,
         )
         return self._state
+
+    def set_air(self, wind_e_mps, wind_n_mps, airspeed_mps) -> None:
+        """Per-aircraft wind (gusts included) and airspeed from now on (arrays of n, or scalars).
+
+        For a turbulent wind: the step's constants are recomputed at the next step.
+        """
+        n = self.n
+        self.wind_e = np.broadcast_to(np.asarray(wind_e_mps, dtype=float), (n,)).copy()
+        self.wind_n = np.broadcast_to(np.asarray(wind_n_mps, dtype=float), (n,)).copy()
+        self.airspeed_mps[:] = airspeed_mps
+        if np.any(self.airspeed_mps <= 0.0):
+            raise ValueError("airspeed must be positive")
+        self._minus_g_over_v = -G_MPS2 / self.airspeed_mps
+        self._dt_cache = None
+        self._update_velocity()
 
     def _step_constants(self, dt_s: float):
         """Per-dt constants: turn per unit tan(bank), V dt, wind dt, roll-lag factor, series choice."""

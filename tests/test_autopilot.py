@@ -191,8 +191,9 @@ def test_6dof_matches_the_kinematic_baseline_with_matched_roll_lag(name):
     assert np.sqrt(np.mean(diff**2)) < 0.03
 
 
-@pytest.mark.parametrize("shared", [False, True])
-def test_turbulence_seeds_are_shared_only_when_asked(shared):
-    v = _vehicles(wind={"speed_mps": 3.0, "from_deg": 270.0, "turbulence": {"severity": "light", "shared": shared}})
+@pytest.mark.parametrize("correlation", ["independent", "identical"])
+def test_jsbsim_turbulence_seeds_are_shared_only_when_asked(correlation):
+    v = _vehicles(wind={"speed_mps": 3.0, "from_deg": 270.0,
+                        "turbulence": {"severity": "light", "source": "jsbsim", "correlation": correlation}})
     seeds = {w.seed for w in v.wings}
-    assert len(seeds) == (1 if shared else 3)
+    assert len(seeds) == (1 if correlation == "identical" else 3)

@@ -149,7 +149,8 @@ def test_6dof_matches_the_kinematic_baseline_in_steady_wind(name):
     assert mk["phase_error_band_rad"] > 0.035 and mk["radius_error_band_m"] > 2.0
 
 
-# Light Dryden turbulence (3 m/s steady wind, W20 = 7.7 m/s) is no longer a match: the kinematic model
+# Light Dryden turbulence from JSBSim's own filters (3 m/s steady wind, W20 = 7.7 m/s, source: jsbsim,
+# correlation: independent) is no longer a match: the kinematic model
 # flies the steady wind only, and every JSBSim wing draws its own gusts, so aircraft 30-60 m apart feel
 # uncorrelated turbulence although the Dryden length scale at 50 m is ~190 m (a pessimistic case for a
 # formation). What is pinned is bounded degradation, measured here: steady phase-error RMS 0.21-0.22 rad
@@ -165,7 +166,8 @@ GUST_HOLD_BOUNDS = {"classic": (1.2, 2.1), "tecs": (2.8, 1.25)}  # max altitude 
 def test_6dof_in_light_turbulence_degrades_boundedly(vertical):
     from experiments.metrics import summarize
 
-    cfg = load_config(CONFIGS / "turbulence_light.yaml", [f"autopilot.vertical={vertical}"])
+    cfg = load_config(CONFIGS / "turbulence_light.yaml", [f"autopilot.vertical={vertical}", "wind.turbulence.source=jsbsim",
+                                                          "wind.turbulence.correlation=independent"])
     kin, six = _both_models(cfg)
     mj = study_metrics(six)
     sj = summarize(six, cfg.formation.max_radius_change_m, cfg.formation.gain_m_per_rad)

@@ -1,7 +1,9 @@
-# Wind study: imav2017 in a steady 3 m/s wind from the west with moderate MIL-F-8785C Dryden turbulence
-# (JSBSim, 6-DOF only; the kinematic model flies the steady wind). Below 1000 ft the Dryden intensity
-# follows the wind at 20 ft: 15.4 m/s (30 kt, the standard's moderate value) gives
-# sigma_w = 0.1 W20 = 1.54 m/s and sigma_u = sigma_v = 2.5 m/s at the aircraft's 40-60 m.
+# Wind study: imav2017 in a steady 3 m/s wind from the west with moderate MIL-F-8785C Dryden turbulence,
+# one frozen field carried by the wind that every aircraft of both models flies through (docs/turbulence.md).
+# Below 1000 ft the Dryden intensity follows the wind at 20 ft: 15.4 m/s (30 kt, the standard's moderate value) gives
+# sigma_w = 0.1 W20 = 1.54 m/s and sigma_u = sigma_v = 2.45 m/s, L_w = 50 m and L_u = L_v = 202 m
+# at the fleet's mean altitude of 50 m (JSBSim's own Dryden gives the same there).
+# correlation: spatial (real air), independent (every aircraft its own draw), identical (all the same gusts).
 name: turbulence_moderate
 seed: 2017
 model: kinematic
@@ -32,7 +34,8 @@ wind:
   turbulence:
     severity: moderate
     windspeed_20ft_mps: 15.4
-    form: milspec
+    correlation: spatial
+    form: milspec     # JSBSim's own filters, with source: jsbsim
 area:
   center_en_m: [0.0, 0.0]
   radius_m: 100.0
