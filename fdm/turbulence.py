@@ -10,7 +10,7 @@ The field. MIL-F-8785C's Dryden spectra at low altitude are those of an isotropi
 horizontal line: u (longitudinal) and v (lateral) share sigma_u and L_u, w has its own sigma_w and
 L_w = h. So the field is two independent isotropic Dryden fields: one with (sigma_u, L_u) gives the
 east and north components, one with (sigma_w, L_w) the up component. Each is a sum of N Fourier modes
-u(x) = sum_n A_n cos(k_n . x) + B_n sin(k_n . x): |k_n| on a log grid over 0.01/L .. 2 pi / 0.5 m
+u(x) = sum_n A_n cos(k_n . x) + B_n sin(k_n . x): |k_n| on a log grid over 0.1/L .. 2 pi / 1 m
 (cell weights exact integrals of the energy spectrum E(k)), directions uniform on the sphere, A_n and
 B_n Gaussian vectors projected normal to k_n (incompressible). Every mode is Gaussian, so the field is
 Gaussian and its ensemble statistics are the isotropic Dryden ones up to the |k| quadrature, with no
@@ -39,11 +39,11 @@ import numpy as np
 
 FT = 0.3048
 
-# The field's |k| range, relative to L below and absolute above: below 0.01 / L the Dryden energy
-# spectrum holds < 1e-10 of the variance; above 2 pi / 0.5 m under 0.3 % (L_w = 50 m) and the
-# wavelengths are shorter than the 1.5 m wing, whose response to them is nil.
-K_LOW_PER_L = 0.01
-K_HIGH_RAD_PER_M = 2.0 * math.pi / 0.5
+# The field's |k| range, relative to L below and absolute above: below 0.1 / L the Dryden energy
+# spectrum holds < 4e-6 of the variance; above 2 pi / 1 m, 0.5 % of sigma_w^2 (L_w = 50 m) and 0.1 % of
+# sigma_u^2, in wavelengths shorter than the 1.5 m wing, which it averages out.
+K_LOW_PER_L = 0.1
+K_HIGH_RAD_PER_M = 2.0 * math.pi / 1.0
 DEFAULT_MODES = 1000
 
 
@@ -126,13 +126,20 @@ class _Modes:
             g -= np.sum(g * d, axis=1, keepdims=True) * d  # normal to k: divergence-free
             coeffs.append(g * np.sqrt(weight)[:, None])
         self.k = d * k[:, None]  # (N, 3): east, north, up
-        # (components, 2N): [A | B] for the kept components, multiplying [cos; sin]
-        self.c = np.concatenate([coeffs[0][:, components].T, coeffs[1][:, components].T], axis=1)
+        self.a = np.ascontiguousarray(coeffs[0][:, components].T)  # (components, N), multiplies cos
+        self.b = np.ascontiguousarray(coeffs[1][:, components].T)  # multiplies sin
 
     def at(self, xyz: np.ndarray) -> np.ndarray:
-        """Field at points xyz (3, n): (components, n)."""
-        ph = self.k @ xyz
-        return self.c @ np.concatenate([np.cos(ph), np.sin(ph)])
+        """Field at points xyz (3, n): (components, n); in blocks of points to bound the memory."""
+        n = xyz.shape[1]
+        out = np.empty((self.a.shape[0], n))
+        for i in range(0, n, _BLOCK):
+            ph = self.k @ xyz[:, i:i + _BLOCK]
+            out[:, i:i + _BLOCK] = self.a @ np.cos(ph) + self.b @ np.sin(ph)
+        return out
+
+
+_BLOCK = 512  # points per block: (N modes x 512) phases, 4 MB at N = 1000
 
 
 class TurbulenceField:
@@ -153,7 +160,7 @@ class TurbulenceField:
 
     @property
     def nbytes(self) -> int:
-        return sum(a.nbytes for m in (self._uv, self._w) for a in (m.k, m.c))
+        return sum(a.nbytes for m in (self._uv, self._w) for a in (m.k, m.a, m.b))
 
     def gust(self, t_s: float, east_m, north_m, up_m) -> np.ndarray:
         """(3, n) gust east, north, up at the points at time t_s."""
