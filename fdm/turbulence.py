@@ -11,10 +11,11 @@ horizontal line: u (longitudinal) and v (lateral) share sigma_u and L_u, w has i
 L_w = h. So the field is two independent isotropic Dryden fields: one with (sigma_u, L_u) gives the
 east and north components, one with (sigma_w, L_w) the up component. Each is a sum of N Fourier modes
 u(x) = sum_n A_n cos(k_n . x) + B_n sin(k_n . x): |k_n| on a log grid over 0.1/L .. 2 pi / 1 m
-(cell weights exact integrals of the energy spectrum E(k)), directions uniform on the sphere, A_n and
-B_n Gaussian vectors projected normal to k_n (incompressible). Every mode is Gaussian, so the field is
-Gaussian and its ensemble statistics are the isotropic Dryden ones up to the |k| quadrature, with no
-box: nothing is periodic, nothing is interpolated, any point of space can be sampled (memory O(N), set
+(cell weights exact integrals of the energy spectrum E(k)), directions uniform on the sphere, each
+mode a circularly polarised wave normal to k_n (incompressible) carrying its cell's energy (the
+stochastic-noise-generation form of Bechara et al. 1994, AIAA J. 32(3), with quasi-random directions:
+see _Modes). The ensemble statistics are the isotropic Dryden ones up to the |k| quadrature, and the
+sum of 1000 modes is Gaussian to a good approximation; there is no box: nothing is periodic, nothing is interpolated, any point of space can be sampled (memory O(N), set
 up in milliseconds). Taylor's hypothesis: the field is frozen and carried by the mean wind,
 gust(x, t) = U(x - W t).
 
@@ -110,24 +111,46 @@ def dryden_psd_lateral(f_hz, sigma: float, length: float, speed_mps: float):
 
 
 # ---------------------------------------------------------------------------- the field
+# R2 low-discrepancy sequence (Roberts 2018): frac(u + i / phi2, u' + i / phi2^2), phi2 the plastic number
+_PHI2 = 1.324717957244746
+
+
 class _Modes:
-    """One isotropic Dryden field as N random Fourier modes; keeps the components asked for."""
+    """One isotropic Dryden field as N Fourier modes; keeps the components asked for.
+
+    Mode n is a circularly polarised wave a_n (e1 cos(k_n . x + psi_n) + e2 sin(k_n . x + psi_n)) with
+    e1, e2 = +-k_n x e1 unit vectors normal to k_n (divergence-free; the handedness drawn per mode, so
+    the field has no mean helicity) and a_n^2 = 2 ∫_cell E dk: each mode carries its cell's energy
+    exactly, shared between the components as (1 - k_i^2 / k^2) (the isotropic tensor), so a draw's
+    variance does not scatter with the amplitudes. The directions run through the R2 sequence from a
+    random start: uniform on the sphere one by one (the ensemble is exactly isotropic), and spread over
+    it in every run of consecutive |k| cells (a draw's spectrum along any line is smooth: with
+    independent directions, 1000 modes leave +-30 % lumps in a fifth of a decade).
+    """
 
     def __init__(self, sigma: float, length: float, n_modes: int, rng: np.random.Generator, components):
         edges = np.geomspace(K_LOW_PER_L / length, max(K_HIGH_RAD_PER_M, 10.0 / length), n_modes + 1)
         weight = 8.0 / math.pi * sigma**2 * np.diff(_energy_integral(edges * length))  # ∫_cell E dk
         k = np.sqrt(edges[:-1] * edges[1:])
         k *= np.exp(rng.uniform(-0.5, 0.5, n_modes) * np.diff(np.log(edges)))  # jitter within its cell
-        d = rng.standard_normal((n_modes, 3))
-        d /= np.linalg.norm(d, axis=1, keepdims=True)
-        coeffs = []
-        for _ in range(2):  # A (cosine) and B (sine)
-            g = rng.standard_normal((n_modes, 3))
-            g -= np.sum(g * d, axis=1, keepdims=True) * d  # normal to k: divergence-free
-            coeffs.append(g * np.sqrt(weight)[:, None])
+        i = np.arange(n_modes)
+        start = rng.uniform(0.0, 1.0, 2)
+        z = 2.0 * np.mod(start[0] + i / _PHI2, 1.0) - 1.0
+        az = 2.0 * math.pi * np.mod(start[1] + i / _PHI2**2, 1.0)
+        rho = np.sqrt(1.0 - z * z)
+        d = np.stack([rho * np.cos(az), rho * np.sin(az), z], axis=1)
+        # e1: a random direction normal to k; e2 = +-k x e1
+        g = rng.standard_normal((n_modes, 3))
+        g -= np.sum(g * d, axis=1, keepdims=True) * d
+        e1 = g / np.linalg.norm(g, axis=1, keepdims=True)
+        e2 = np.cross(d, e1) * rng.choice([-1.0, 1.0], n_modes)[:, None]
+        psi = rng.uniform(0.0, 2.0 * math.pi, n_modes)[:, None]
+        amp = np.sqrt(2.0 * weight)[:, None]
+        a = amp * (e1 * np.cos(psi) + e2 * np.sin(psi))  # multiplies cos(k . x)
+        b = amp * (e2 * np.cos(psi) - e1 * np.sin(psi))  # multiplies sin(k . x)
         self.k = d * k[:, None]  # (N, 3): east, north, up
-        self.a = np.ascontiguousarray(coeffs[0][:, components].T)  # (components, N), multiplies cos
-        self.b = np.ascontiguousarray(coeffs[1][:, components].T)  # multiplies sin
+        self.a = np.ascontiguousarray(a[:, components].T)  # (components, N)
+        self.b = np.ascontiguousarray(b[:, components].T)
 
     def at(self, xyz: np.ndarray) -> np.ndarray:
         """Field at points xyz (3, n): (components, n); in blocks of points to bound the memory."""

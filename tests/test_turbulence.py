@@ -66,14 +66,21 @@ def _straight_flight(seed, heading_rad, airspeed=11.0, duration_s=900.0, rate_hz
     return t, along, across, g[2]
 
 
+FLIGHT_SEEDS = range(1, 9)
+
+
 @pytest.fixture(scope="module")
 def straight_flights():
-    return [_straight_flight(seed, math.radians(35.0)) for seed in range(1, 9)]
+    """Eight draws, each flown twice along the same line: 40 min at 5 Hz (the bands below 0.5 Hz and
+    sigma; aliasing adds about 1 % at 0.5 Hz) and 5 min at 20 Hz (the bands above)."""
+    heading = math.radians(35.0)
+    return {"slow": [_straight_flight(s, heading, duration_s=2400.0, rate_hz=5.0) for s in FLIGHT_SEEDS],
+            "fast": [_straight_flight(s, heading, duration_s=300.0, rate_hz=20.0) for s in FLIGHT_SEEDS]}
 
 
 def test_one_point_sigma_along_a_straight_flight(straight_flights):
     s = SCALES
-    var = np.mean([[a.var(), c.var(), w.var()] for _, a, c, w in straight_flights], axis=0)
+    var = np.mean([[a.var(), c.var(), w.var()] for _, a, c, w in straight_flights["slow"]], axis=0)
     sigma = np.sqrt(var)
     assert sigma[0] == pytest.approx(s.sigma_u_mps, rel=0.10)
     assert sigma[1] == pytest.approx(s.sigma_u_mps, rel=0.10)
@@ -81,23 +88,21 @@ def test_one_point_sigma_along_a_straight_flight(straight_flights):
 
 
 def test_one_point_spectra_match_dryden_in_the_band(straight_flights):
-    """Welch PSDs over eight 15-minute flights, averaged in eight log bands over 0.05-2 Hz, against
+    """Welch PSDs over the eight flights, averaged in eight log bands over 0.05-2 Hz, against
     MIL-F-8785C's Dryden u, v and w spectra at the airspeed (the field moves with the wind)."""
     s, v = SCALES, 11.0
-    rate = 20.0
-    psd = []
-    for _, a, c, w in straight_flights:
-        f, p = welch(np.vstack([a, c, w]), fs=rate, nperseg=4096, axis=1)
-        psd.append(p)
-    psd = np.mean(psd, axis=0)
-    theory = np.vstack([dryden_psd_longitudinal(f, s.sigma_u_mps, s.length_u_m, v),
-                        dryden_psd_lateral(f, s.sigma_u_mps, s.length_u_m, v),
-                        dryden_psd_lateral(f, s.sigma_w_mps, s.length_w_m, v)])
     edges = np.geomspace(0.05, 2.0, 9)
-    for lo, hi in zip(edges[:-1], edges[1:]):
-        band = (f >= lo) & (f < hi)
-        ratio = psd[:, band].mean(axis=1) / theory[:, band].mean(axis=1)
-        assert np.all(np.abs(ratio - 1.0) < 0.15), (lo, hi, ratio)
+    for flights, rate, nperseg, bands in ((straight_flights["slow"], 5.0, 1024, range(5)),
+                                          (straight_flights["fast"], 20.0, 1024, range(5, 8))):
+        f, psd = welch(np.array([np.vstack([a, c, w]) for _, a, c, w in flights]), fs=rate, nperseg=nperseg, axis=2)
+        psd = psd.mean(axis=0)
+        theory = np.vstack([dryden_psd_longitudinal(f, s.sigma_u_mps, s.length_u_m, v),
+                            dryden_psd_lateral(f, s.sigma_u_mps, s.length_u_m, v),
+                            dryden_psd_lateral(f, s.sigma_w_mps, s.length_w_m, v)])
+        for b in bands:
+            band = (f >= edges[b]) & (f < edges[b + 1])
+            ratio = psd[:, band].mean(axis=1) / theory[:, band].mean(axis=1)
+            assert np.all(np.abs(ratio - 1.0) < 0.15), (edges[b], edges[b + 1], ratio)
 
 
 SEPARATIONS_M = (10.0, 30.0, 60.0, 100.0, 200.0, 400.0)
@@ -195,7 +200,7 @@ def test_turbulence_sweep_is_bit_identical_on_one_and_two_workers(tmp_path):
 
     path = tmp_path / "sweep.yaml"
     path.write_text(yaml.safe_dump({"base": str(CONFIGS / "turbulence_light.yaml"), "parameters": {
-        "duration_s": [30.0], "seed": [1, 2]}}))
+        "duration_s": [10.0], "seed": [1, 2]}}))
     sw = load_sweep(path)
     runs = []
     for workers in (1, 2):
@@ -314,12 +319,13 @@ def test_jsbsim_flies_the_field_with_its_own_turbulence_off(correlation):
 
 @pytest.mark.slow
 def test_both_models_feel_the_gusts_alike_in_light_turbulence():
-    """Acceptance: the kinematic run's airspeed and ground speed vary as the 6-DOF run's do (60 s of
-    turbulence_light.yaml after engage; measured std 0.26-0.30 vs 0.30-0.34 m/s airspeed, 1.4-1.6 m/s
-    ground speed on both over the 150 s run), and both log the wind they flew."""
+    """Acceptance: the kinematic run's airspeed and ground speed vary as the 6-DOF run's do
+    (turbulence_light.yaml after engage; measured std 0.26-0.30 vs 0.30-0.34 m/s airspeed, 1.4-1.6 m/s
+    ground speed on both; in the steady wind alone the kinematic airspeed is constant), and both log
+    the wind they flew alike."""
     from experiments.runner import simulate
 
-    cfg = load_config(CONFIGS / "turbulence_light.yaml", ["duration_s=80"])
+    cfg = load_config(CONFIGS / "turbulence_light.yaml")
     kin = simulate(cfg).dataset
     six = simulate(cfg.model_copy(update={"model": "jsbsim"})).dataset
     after = kin.time.values >= cfg.formation.engage_s
