@@ -200,7 +200,7 @@ def test_turbulence_sweep_is_bit_identical_on_one_and_two_workers(tmp_path):
 
     path = tmp_path / "sweep.yaml"
     path.write_text(yaml.safe_dump({"base": str(CONFIGS / "turbulence_light.yaml"), "parameters": {
-        "duration_s": [10.0], "seed": [1, 2]}}))
+        "duration_s": [10.0], "formation.engage_s": [5.0], "seed": [1, 2]}}))
     sw = load_sweep(path)
     runs = []
     for workers in (1, 2):
