@@ -58,6 +58,8 @@ def plot_study(rows: list[dict]):
                         my.append(float(np.mean(got)))
                 ax.plot(mx, my, line, color=MODEL_COLOURS[model], lw=1.2,
                         label=f"{MODEL_LABELS[model]}, {corr}")
+        if metric == "phase_error_band_rad":
+            ax.set_yscale("log")
         ax.set_xlabel("W20 (m/s): 7.7 light, 15.4 moderate")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)

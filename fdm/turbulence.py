@@ -158,11 +158,15 @@ class _Modes:
         out = np.empty((self.a.shape[0], n))
         for i in range(0, n, _BLOCK):
             ph = self.k @ xyz[:, i:i + _BLOCK]
-            out[:, i:i + _BLOCK] = self.a @ np.cos(ph) + self.b @ np.sin(ph)
+            ph -= _TWO_PI * np.rint(ph * (1.0 / _TWO_PI))  # reduced in float64 to [-pi, pi]
+            # cos and sin in float32 (SIMD: 5x faster than float64; 1e-7 of each mode), summed in float64
+            p32 = ph.astype(np.float32)
+            out[:, i:i + _BLOCK] = self.a @ np.cos(p32).astype(np.float64) + self.b @ np.sin(p32).astype(np.float64)
         return out
 
 
 _BLOCK = 512  # points per block: (N modes x 512) phases, 4 MB at N = 1000
+_TWO_PI = 2.0 * math.pi
 
 
 class TurbulenceField:
