@@ -320,9 +320,9 @@ def test_jsbsim_flies_the_field_with_its_own_turbulence_off(correlation):
 @pytest.mark.slow
 def test_both_models_feel_the_gusts_alike_in_light_turbulence():
     """Acceptance: the kinematic run's airspeed and ground speed vary as the 6-DOF run's do
-    (turbulence_light.yaml after engage; measured std 0.26-0.30 vs 0.30-0.34 m/s airspeed, 1.4-1.6 m/s
-    ground speed on both; in the steady wind alone the kinematic airspeed is constant), and both log
-    the wind they flew alike."""
+    (turbulence_light.yaml after engage; measured std 0.28-0.35 against 0.29-0.39 m/s airspeed,
+    1.13-1.14 against 1.25-1.30 m/s ground speed, 0.64-0.78 against 0.66-0.79 m/s vertical wind; in the
+    steady wind alone the kinematic airspeed is constant), and both log the wind they flew alike."""
     from experiments.runner import simulate
 
     cfg = load_config(CONFIGS / "turbulence_light.yaml")
