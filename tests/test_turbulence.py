@@ -320,8 +320,8 @@ def test_jsbsim_flies_the_field_with_its_own_turbulence_off(correlation):
 @pytest.mark.slow
 def test_both_models_feel_the_gusts_alike_in_light_turbulence():
     """Acceptance: the kinematic run's airspeed and ground speed vary as the 6-DOF run's do
-    (turbulence_light.yaml after engage; measured std 0.28-0.35 against 0.29-0.39 m/s airspeed,
-    1.13-1.14 against 1.25-1.30 m/s ground speed, 0.64-0.78 against 0.66-0.79 m/s vertical wind; in the
+    (turbulence_light.yaml after engage; measured std 0.28-0.35 against 0.27-0.33 m/s airspeed,
+    1.12-1.14 against 1.18-1.24 m/s ground speed, 0.64-0.78 against 0.65-0.78 m/s vertical wind; in the
     steady wind alone the kinematic airspeed is constant), and both log the wind they flew alike."""
     from experiments.runner import simulate
 
