@@ -39,7 +39,10 @@ def test_sigint_keeps_the_log_and_an_interrupted_summary(tmp_path):
     out = tmp_path / "o"
     p = subprocess.Popen([sys.executable, "-m", "experiments.cli", "run", str(CONFIGS / "imav2017.yaml"), "--out", str(out),
                           "--set", "duration_s=20000", "--set", "log_dt_s=1.0"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         # as from a terminal: a test runner started in the background (`cmd &` in a script)
+                         # inherits SIGINT ignored, and Python then installs no KeyboardInterrupt handler
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 60
     while not (out / "config.yaml").exists() and time.monotonic() < deadline:  # written just before the loop
         time.sleep(0.05)
