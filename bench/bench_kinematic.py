@@ -1,5 +1,7 @@
 """Cost per aircraft-step of the kinematic fleet with formation in matrix form (chain graph), N = 3, 100, 10 000.
 
+GPS navigation (the default) at every size, and truth navigation (an ideal INS) at 10 000 beside it.
+
 Measures the runner's own loop (GVF, fleet step, matrix consensus at 2 Hz, logging at 10 Hz) and,
 in the same run, a per-aircraft loop written the way single-aircraft demo scripts are (one small
 NumPy computation per aircraft per step) for the ratio. Prints microseconds per aircraft-step:
@@ -21,7 +23,7 @@ from experiments.config import parse_config
 from experiments.runner import simulate
 
 
-def fleet_config(n: int, duration_s: float, log_dt_s: float = 0.1) -> dict:
+def fleet_config(n: int, duration_s: float, log_dt_s: float = 0.1, navigation: str = "gps") -> dict:
     rng = np.random.default_rng(n)
     th = rng.uniform(-math.pi, math.pi, n)
     r = rng.uniform(20.0, 90.0, n)
@@ -31,6 +33,7 @@ def fleet_config(n: int, duration_s: float, log_dt_s: float = 0.1) -> dict:
         "formation": {"mode": "matrix", "engage_s": 0.0, "gain_m_per_rad": 5.0, "max_radius_change_m": 12.0, "period_s": 0.5,
                       "graph": {"edges": [[i, i + 1] for i in range(n - 1)] or [[0, 0]]}},
         "area": {"radius_m": 1000.0},
+        "sensors": {"navigation": navigation},
         "aircraft": [
             {"id": i, "east_m": float(r[i] * math.cos(th[i])), "north_m": float(r[i] * math.sin(th[i])),
              "alt_m": 50.0, "course_deg": float(rng.uniform(0, 360)), "airspeed_mps": 11.0}
@@ -73,24 +76,27 @@ def main() -> None:
     sizes = {3: 200.0, 100: 100.0, 10_000: 10.0}
     if args.quick:
         sizes = {k: v / 10 for k, v in sizes.items()}
-    print(f"{'N':>7} {'steps':>7} {'wall s':>8} {'us/ac-step whole run':>21} {'marginal':>9} {'x real time':>12}")
+    print(f"{'N':>7} {'nav':>6} {'steps':>7} {'wall s':>8} {'us/ac-step whole run':>21} {'marginal':>9} {'x real time':>12}")
     results = {}
-    for n, duration in sizes.items():
-        cfg = parse_config(fleet_config(n, duration))
+    runs = [(n, d, "gps") for n, d in sizes.items()] + [(10_000, sizes[10_000], "truth")]
+    for n, duration, nav in runs:
+        cfg = parse_config(fleet_config(n, duration, navigation=nav))
         simulate(cfg.model_copy(update={"duration_s": 1.0}))  # warm-up
         r = simulate(cfg)
         r2 = simulate(cfg.model_copy(update={"duration_s": 2 * duration}))
         steps = cfg.ticks(duration)
         us = r.wall_time_s / (steps * n) * 1e6
         marginal = (r2.wall_time_s - r.wall_time_s) / (steps * n) * 1e6
-        results[n] = marginal
-        print(f"{n:>7} {steps:>7} {r.wall_time_s:>8.3f} {us:>21.4f} {marginal:>9.4f} {duration / r.wall_time_s:>12.1f}")
+        results[(n, nav)] = marginal
+        print(f"{n:>7} {nav:>6} {steps:>7} {r.wall_time_s:>8.3f} {us:>21.4f} {marginal:>9.4f} {duration / r.wall_time_s:>12.1f}")
     n_ref, steps_ref = 100, 200 if not args.quick else 50
     ref_us = per_aircraft_loop(n_ref, steps_ref) / (n_ref * steps_ref) * 1e6
     print(f"\nper-aircraft loop reference (N={n_ref}): {ref_us:.2f} us/aircraft-step")
-    for n, us in results.items():
-        print(f"ratio per-aircraft loop / dcfsim (marginal) at N={n}: {ref_us / us:.0f}x")
-    print(f"target at N=10000: <= 0.1 us/aircraft-step -> marginal {results[10_000]:.4f}")
+    for (n, nav), us in results.items():
+        print(f"ratio per-aircraft loop / dcfsim (marginal) at N={n}, {nav} navigation: {ref_us / us:.0f}x")
+    print(f"target at N=10000: <= 0.1 us/aircraft-step -> marginal {results[(10_000, 'gps')]:.4f} with GPS navigation"
+          f" (the default: a fix per aircraft at 4 Hz, dead-reckoned at the guidance rate), "
+          f"{results[(10_000, 'truth')]:.4f} with truth navigation")
 
 
 if __name__ == "__main__":

@@ -23,7 +23,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-from bench_sixdof import bare_run_us  # noqa: E402
+from bench_sixdof import bare_fleet_us  # noqa: E402
 from make_fleet import fleet_config  # noqa: E402
 
 from experiments.config import parse_config  # noqa: E402
@@ -51,11 +51,11 @@ def main() -> None:
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
     cfg = parse_config(fleet_config(args.n, args.duration, "tree", args.mode, "jsbsim"))
     simulate(parse_config(fleet_config(2, 1.0, "tree", args.mode, "jsbsim")))  # warm-up: trim and design cached
-    bare0 = bare_run_us()
+    bare0 = bare_fleet_us(cfg, 2.0)  # the same wings' bare run(), round-robin as the loop steps them
     rss0 = rss_mib()
     r = simulate(cfg)
     rss1 = rss_mib()
-    bare = 0.5 * (bare0 + bare_run_us())
+    bare = 0.5 * (bare0 + bare_fleet_us(cfg, 2.0))
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     steps = cfg.ticks(cfg.duration_s) * int(round(cfg.jsbsim.fdm_rate_hz / cfg.jsbsim.control_rate_hz)) * args.n
     print(f"{args.n} wings ({args.mode}, binary tree), {args.duration:g} s, one core: status {r.status}")
