@@ -195,8 +195,11 @@ def plot_curve_error(ds, ax=None):
         fig, ax = plt.subplots(figsize=(8, 4))
     t = ds.time.values
     err = curve_errors(ds)
-    for k, ac in enumerate(ds.aircraft.values):
-        ax.plot(t, err[:, k], lw=1, label=f"aircraft {ac}")
+    if _is_big(ds.sizes["aircraft"]):  # the distribution over the fleet, not one line per aircraft
+        _bands(ax, t, err)
+    else:
+        for k, ac in enumerate(ds.aircraft.values):
+            ax.plot(t, err[:, k], lw=1, label=f"aircraft {ac}")
     ax.axhline(0.0, color="k", lw=0.8, ls="--")
     _engage_line(ax, ds)
     ax.set_xlabel("time (s)")

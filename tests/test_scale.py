@@ -204,9 +204,11 @@ def test_big_fleet_plots_have_no_per_aircraft_legend_and_summarise_the_phase_err
     want = np.maximum(np.median(np.abs(np.degrees(ds.edge_error_rad.values)), axis=1), 1e-3)
     np.testing.assert_allclose(med, want)
     plt.close(fig)
-    fig = plots.plot_radius(ds)
-    assert not any(t.get_text().startswith("aircraft ") for t in fig.axes[0].get_legend().get_texts())
-    plt.close(fig)
+    for plot in (plots.plot_radius, plots.plot_curve_error):  # bands over the fleet, not a line per aircraft
+        fig = plot(ds)
+        assert not any(t.get_text().startswith("aircraft ") for t in fig.axes[0].get_legend().get_texts())
+        assert len(fig.axes[0].get_lines()) <= 3
+        plt.close(fig)
     assert len(plots.write_plots(ds, tmp_path)) == 6  # with curve_error.png
     small = _big_dataset(3)
     fig = plots.plot_trajectories(small)
