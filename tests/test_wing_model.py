@@ -72,7 +72,7 @@ def test_initial_state_in_enu():
     assert s.time_s == 0.0 and not s.ground_contact
 
 
-def _build_up():
+def _build_up(pack_x_m: float = -0.1925):
     """Component build-up of aircraft/README.md: returns mass (kg), CG x (m), inertia about it."""
     import numpy as np
 
@@ -91,7 +91,7 @@ def _build_up():
     servo_x = 0.30 * math.tan(sweep) + 0.6 * cr * (1 - (1 - lam) * 0.4)
     parts = [(0.040, (cr + 0.03, 0, 0)), (0.014, (cr + 0.05, 0, 0)), (0.005, (cr - 0.04, 0, 0)),
              (0.0125, (servo_x, -0.30, 0)), (0.0125, (servo_x, 0.30, 0)), (0.035, (0.06, 0, 0.01)),
-             (0.010, (0.12, 0, 0)), (0.150, (-0.1925, 0, 0))]
+             (0.010, (0.12, 0, 0)), (0.150, (pack_x_m, 0, 0))]
     pts = np.vstack([pts] + [np.array(p)[None] for _, p in parts])
     ws = np.concatenate([ws, [m for m, _ in parts]])
     cg = (ws[:, None] * pts).sum(0) / ws.sum()

@@ -1,0 +1,77 @@
+"""The second aircraft, aircraft/wing15_derived: the wing15 airframe with the aerodynamics derived from
+its geometry (aircraft/derive_wing15.py -> aero.xml, AeroSandbox). It loads with the default's power
+system and engine, its moments are about the CG they were derived for, and JSBSim flies its tables."""
+
+import math
+import re
+import warnings
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, JSBSimWing, WingInit, WingParams
+
+from .aero_tables import aero_tables
+from .test_wing_model import _build_up
+
+MODEL = "wing15_derived"
+XML = DEFAULT_AIRCRAFT_DIR / MODEL / f"{MODEL}.xml"
+PACK_X_M = -0.0501  # 3S1P pack (aircraft/README.md): placed so that the CG lands on the derived design CG
+
+
+def _design_cg_x_m() -> float:
+    """The CG the aerodynamics were derived about, as aero.xml states it (its moment reference)."""
+    text = (DEFAULT_AIRCRAFT_DIR / MODEL / "aero.xml").read_text()
+    return float(re.search(r"CG at x ([0-9.]+) m", text).group(1))
+
+
+def test_loads_quietly_with_the_default_power_system(capfd):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        w = JSBSimWing(WingParams(model=MODEL), WingInit(), seed=1)
+        w.set_controls(0.0, 0.0, 0.5)
+        w.step(240)
+    out, err = capfd.readouterr()
+    assert out == "" and err == ""
+    # the power <system> shared with wing15 (aircraft/wing15/Systems/power.xml) runs: the pack drains
+    s = w.state()
+    assert s.energy_drawn_j > 1.0 and s.soc < 1.0
+    root = ET.parse(XML).getroot()
+    assert root.find("system").get("file") == "../wing15/Systems/power"
+    assert root.find("propulsion/engine").get("file") == ET.parse(
+        DEFAULT_AIRCRAFT_DIR / "wing15" / "wing15.xml").getroot().find("propulsion/engine").get("file")
+
+
+def test_cg_and_moment_reference_are_the_derivation_cg():
+    # aero.xml's moments are about the CG it was derived for: JSBSim's CG, AERORP and the 3S2P
+    # string's point mass must all sit there, or every moment table is off by an arm.
+    root = ET.parse(XML).getroot()
+    x = _design_cg_x_m()
+    assert float(root.find("metrics/location[@name='AERORP']/x").text) == pytest.approx(x, abs=1e-6)
+    assert float(root.find("mass_balance/location[@name='CG']/x").text) == pytest.approx(x, abs=1e-6)
+    assert float(root.find("mass_balance/pointmass/location/x").text) == pytest.approx(x, abs=1e-6)
+    assert root.find("aerodynamics").get("file") == "aero" and len(root.find("aerodynamics")) == 0
+
+
+def test_inertia_is_the_component_build_up_with_the_pack_moved():
+    m, x_cg, ixx, iyy, izz = _build_up(PACK_X_M)
+    w = JSBSimWing(WingParams(model=MODEL), WingInit(), seed=0)
+    mp = w.mass_properties()
+    assert mp["mass_kg"] == pytest.approx(m, abs=1e-4)
+    assert x_cg == pytest.approx(_design_cg_x_m(), abs=5e-4)  # the pack position balances it on the design CG
+    assert (mp["ixx"], mp["iyy"], mp["izz"]) == pytest.approx((ixx, iyy, izz), rel=0.01)
+
+
+def test_jsbsim_lift_and_drag_are_the_included_tables():
+    # JSBSim's wind-axis forces at a frozen state (elevons neutral, no rates) are q S CL and q S CD
+    # of the included tables, read independently with ElementTree.
+    w = JSBSimWing(WingParams(model=MODEL), WingInit(), seed=0)
+    w.set_controls(0.0, 0.0, 0.0)
+    t = aero_tables(MODEL)
+    for alpha_deg, v in ((3.0, 11.0), (7.0, 9.5), (14.0, 12.0)):
+        w.set_flight_condition(v, math.radians(alpha_deg), 0.0, 0.0, math.radians(alpha_deg), 0.0, 0.0, 0.0,
+                               settle_steps=5)
+        drag, lift = w.aero_drag_lift_n()
+        qs = 0.5 * w.air_density() * v * v * 0.33
+        assert lift == pytest.approx(qs * t.lift(alpha_deg, v), rel=2e-3)
+        assert drag == pytest.approx(qs * t.drag(alpha_deg, v), rel=2e-3)
