@@ -24,8 +24,8 @@ from experiments.outputs import save_figure, write_json
 from fdm.battery import Battery, endurance_s, esc_efficiency, pack
 from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, DEFAULT_MODEL, G0, JSBSimWing, WingInit, WingParams
 from fdm.linmodel import modes, state_matrix
-from fdm.trim import (TrimPoint, max_climb, max_level_speed, min_level_speed, trim_level, trim_turn,
-                      wing_init)
+from fdm.trim import (ARM_M, TrimPoint, evaluate, max_climb, max_level_speed, min_level_speed, trim_level,
+                      trim_turn, wing_init)
 
 TRIM_SPEEDS_MPS = (9.0, 11.0, 13.0, 15.0)
 CRUISE_MPS = 11.0
@@ -102,6 +102,8 @@ def fly_turn(model: str, aircraft_dir: Path, bank_rad: float, airspeed_mps: floa
             "formula_radius_m": v_mean ** 2 / (G0 * math.tan(abs(phi_mean))),
             "trim_radius_m": tt.turn_radius_m, "beta_deg": math.degrees(tt.beta_rad),
             "aileron_deg": math.degrees(tt.aileron_rad), "height_change_m": float(up[-1] - up[0]),
+            "alpha_deg": math.degrees(tt.alpha_rad), "pitch_deg": math.degrees(tt.pitch_rad),
+            "thrust_n": tt.thrust_n, "lift_n": tt.lift_n,
             "track_e_m": xy[:, 0].tolist(), "track_n_m": xy[:, 1].tolist()}
 
 
@@ -132,6 +134,24 @@ def discharge_curve(params, power_w: float, dt_s: float = 10.0) -> tuple[np.ndar
         t.append(t[-1] + dt_s)
         v.append(b.terminal_v())
     return np.array(t), np.array(v)
+
+
+def static_margin(wing: JSBSimWing, trim: TrimPoint, d_alpha_rad: float = math.radians(0.5)) -> float:
+    """Static margin (fraction of the MAC) of the flown model: -Cm_alpha / CL_alpha at the trim.
+
+    Measured on the JSBSim wing, not read from the aero file: alpha is stepped either side of the
+    trim at the trimmed airspeed, controls held, rates zero; the lift comes from JSBSim's wind-axis
+    force and the pitching moment from Iyy qdot (symmetric flight: p = r = 0 and Ixz = 0).
+    """
+    mass = wing.mass_properties()
+    qs = 0.5 * wing.air_density() * trim.airspeed_mps ** 2 * mass["wing_area_m2"]
+    out = []
+    for a in (trim.alpha_rad + d_alpha_rad, trim.alpha_rad - d_alpha_rad):
+        r = evaluate(wing, trim.airspeed_mps, 0.0, 0.0, a, 0.0, trim.elevator, 0.0, trim.throttle, 0.0)
+        out.append((wing.aero_drag_lift_n()[1], r[4] / ARM_M * mass["iyy"]))
+    cl_alpha = (out[0][0] - out[1][0]) / (2 * d_alpha_rad * qs)
+    cm_alpha = (out[0][1] - out[1][1]) / (2 * d_alpha_rad * qs * mass["chord_m"])
+    return float(-cm_alpha / cl_alpha)
 
 
 def _finite(x):
@@ -174,7 +194,8 @@ def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None)
                        "cp_rho_n3_d5_w": cp * rho * n ** 3 * d ** 5, "thrust_n": tp.thrust_n,
                        "ct_rho_n2_d4_n": ct * rho * n ** 2 * d ** 4})
 
-    vmin, vmin_limit = min_level_speed(w)
+    # the lift-limit search on its own instance: w's later trims stay those of the elevator-only search
+    vmin, vmin_limit = min_level_speed(w, search_wing=_new_wing(model, "3S1P", aircraft_dir))
     vmax = max_level_speed(w)
     climb = max_climb(w, 9.0, 15.0)
     cruise = trim_level(w, CRUISE_MPS)
@@ -200,6 +221,8 @@ def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None)
             "aileron_deg": "positive rolls right (right elevon up)",
             "current_a": "battery current: motor/ESC efficiency + avionics",
             "power_w": "electrical power drawn from the pack",
+            "static_margin": "fraction of the mean aerodynamic chord, -Cm_alpha/CL_alpha measured on the JSBSim wing at the 11 m/s trim",
+            "stall_limit": "'lift': trimmed CLmax (least level speed over alpha); 'elevator': full-up elevon first",
             "turn_radius_m": "flown in JSBSim, clockwise (right bank, Paparazzi s=+1), 1 revolution, circle fit",
         },
         "conditions": {
@@ -215,6 +238,9 @@ def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None)
         "stall_speed_mps": vmin.airspeed_mps,
         "stall_limit": vmin_limit,
         "stall_alpha_deg": math.degrees(vmin.alpha_rad),
+        "stall_elevator_deg": math.degrees(vmin.elevator_rad),
+        "stall_cl": vmin.lift_n / (0.5 * rho * vmin.airspeed_mps ** 2 * mass["wing_area_m2"]),
+        "static_margin": static_margin(w, cruise),
         "max_level_speed_mps": vmax.airspeed_mps,
         "max_level_power_w": vmax.power_w,
         "max_level_current_a": vmax.battery_current_a,
@@ -375,7 +401,9 @@ def summary(r: dict) -> str:
         lines.append(f"  trim {t['airspeed_mps']:4.1f} m/s: alpha {t['alpha_deg']:5.2f} deg, elevator "
                      f"{t['elevator_deg']:5.2f} deg, duty {t['throttle']:.3f}, {t['rpm']:5.0f} rpm, "
                      f"{t['current_a']:.2f} A, {t['power_w']:.1f} W")
-    lines.append(f"  stall {r['stall_speed_mps']:.2f} m/s ({r['stall_limit']}-limited), max level "
+    lines.append(f"  static margin {r['static_margin']:.3f} MAC")
+    lines.append(f"  stall {r['stall_speed_mps']:.2f} m/s ({r['stall_limit']}-limited, alpha {r['stall_alpha_deg']:.1f} deg, "
+                 f"elevator {r['stall_elevator_deg']:.1f} deg, CL {r['stall_cl']:.3f}), max level "
                  f"{r['max_level_speed_mps']:.2f} m/s, max climb {r['max_climb_rate_mps']:.2f} m/s")
     lines.append(f"  turn radius {r['turn_radius_m']:.2f} m (cw), {r['turn_ccw']['radius_m']:.2f} m (ccw), "
                  f"formula {r['turn_radius_formula_m']:.2f} m")

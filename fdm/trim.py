@@ -27,7 +27,7 @@ from fdm.jsbsim_wing import G0, JSBSimWing, WingInit, pitch_for_flight_path
 
 # Residual scaling: accelerations in m/s^2; angular ones times a 0.3 m arm (about one chord)
 # so a pitch acceleration counts like the linear acceleration it causes at the elevons.
-_ARM_M = 0.3
+ARM_M = 0.3
 _ALPHA_MAX_RAD = math.radians(13.0)  # CLmax of the model's lift table (aircraft/README.md)
 SETTLE_STEPS = 90  # 0.75 s frozen: about 9 propeller time constants
 
@@ -92,7 +92,7 @@ def evaluate(wing: JSBSimWing, airspeed_mps: float, flight_path_rad: float, bank
     wing.set_flight_condition(airspeed_mps, alpha_rad, beta_rad, bank_rad, theta, p, q, r,
                               settle_steps=settle_steps)
     a = wing.accelerations()
-    return np.array([a.udot, a.vdot, a.wdot, _ARM_M * a.pdot, _ARM_M * a.qdot, _ARM_M * a.rdot])
+    return np.array([a.udot, a.vdot, a.wdot, ARM_M * a.pdot, ARM_M * a.qdot, ARM_M * a.rdot])
 
 
 def _solve(fun, x0, lb, ub, tol: float):
@@ -197,25 +197,55 @@ def trim_turn(wing: JSBSimWing, airspeed_mps: float, bank_rad: float, tol: float
     return _trim(wing, unpack, x0, _LB_AB + [-1.0, -1.0, 0.0, -2.0], _UB_AB + [1.0, 1.0, 1.0, 2.0], tol)
 
 
-def min_level_speed(wing: JSBSimWing, tol: float = 1e-5) -> tuple[TrimPoint, str]:
-    """Minimum steady level speed: elevator at full up, or alpha at CLmax, whichever comes first.
+def level_at_alpha(wing: JSBSimWing, alpha_rad: float, tol: float = 1e-5, x0=None) -> TrimPoint:
+    """Straight level flight at a given angle of attack: airspeed, beta, controls and bank solved."""
+    def unpack(x):
+        return (x[0], 0.0, x[5], alpha_rad, x[1], x[2], x[3], x[4], 0.0)
 
-    Returns the limiting trim point and which limit it is ("elevator" or "alpha").
+    return _trim(wing, unpack, x0 if x0 is not None else (8.0, 0.0, 0.3, 0.0, 0.4, 0.0),
+                 [3.0, -0.3, -1.0, -1.0, 0.0, -_BANK], [25.0, 0.3, 1.0, 1.0, 1.0, _BANK], tol)
+
+
+# Upper end of the lift-limit search: past it the derived tables (aircraft/wing15_derived/aero.xml)
+# blend into a flat plate. The solver bounds of the other trims keep _ALPHA_MAX_RAD.
+_ALPHA_SEARCH_MAX_RAD = math.radians(24.0)
+
+
+def min_level_speed(wing: JSBSimWing, tol: float = 1e-5,
+                    search_wing: JSBSimWing | None = None) -> tuple[TrimPoint, str]:
+    """Minimum steady level speed: the lift limit (trimmed CLmax) or full-up elevator, whichever
+    comes first.
+
+    The lift limit is the angle of attack at which the level-flight speed is least (there the
+    trimmed lift, elevon's share included, peaks); it is searched over alpha, each point a full
+    trim. If the elevator reaches its stop at a smaller angle, that is the limit. Returns the
+    limiting trim point and which limit it is ("lift" or "elevator"). The search's trims run on
+    ``search_wing`` if given (a second instance of the same model), so that ``wing`` sees only the
+    full-up trim: a JSBSim instance carries round-off from one trim to the next.
     """
     def unpack_de(x):
         return (x[0], 0.0, x[5], x[1], x[2], 1.0, x[3], x[4], 0.0)
 
-    pt = _trim(wing, unpack_de, (8.0, 0.15, 0.0, 0.0, 0.4, 0.0),
-               [3.0, -0.2, -0.3, -1.0, 0.0, -_BANK], [15.0, math.radians(30), 0.3, 1.0, 1.0, _BANK], tol)
-    if pt.alpha_rad <= _ALPHA_MAX_RAD:
-        return pt, "elevator"
+    try:
+        pt_e = _trim(wing, unpack_de, (8.0, 0.15, 0.0, 0.0, 0.4, 0.0),
+                     [3.0, -0.2, -0.3, -1.0, 0.0, -_BANK], [15.0, math.radians(30), 0.3, 1.0, 1.0, _BANK], tol)
+    except TrimError:
+        pt_e = None  # full-up elevator holds no level flight inside the tables: the lift limit comes first
+    hi = min(pt_e.alpha_rad, _ALPHA_SEARCH_MAX_RAD) if pt_e is not None else _ALPHA_SEARCH_MAX_RAD
+    lo = math.radians(4.0)
+    ws = search_wing if search_wing is not None else wing
 
-    def unpack_a(x):
-        return (x[0], 0.0, x[5], _ALPHA_MAX_RAD, x[1], x[2], x[3], x[4], 0.0)
+    def speed(alpha):
+        try:
+            return level_at_alpha(ws, float(alpha), tol).airspeed_mps
+        except TrimError:
+            return 1e3
 
-    pt = _trim(wing, unpack_a, (pt.airspeed_mps, 0.0, 0.8, 0.0, 0.4, 0.0),
-               [3.0, -0.3, -1.0, -1.0, 0.0, -_BANK], [15.0, 0.3, 1.0, 1.0, 1.0, _BANK], tol)
-    return pt, "alpha"
+    best = minimize_scalar(speed, bounds=(lo, hi), method="bounded", options={"xatol": math.radians(0.05)})
+    alpha = float(best.x)
+    if pt_e is not None and pt_e.alpha_rad - alpha < math.radians(0.1):
+        return pt_e, "elevator"
+    return level_at_alpha(ws, alpha, tol), "lift"
 
 
 def max_level_speed(wing: JSBSimWing, tol: float = 1e-5) -> TrimPoint:

@@ -54,6 +54,15 @@ def test_performance_figures_in_range(report):
     assert 4.0 <= rep["static_thrust_n"] <= 8.0
 
 
+def test_default_wing_stall_is_the_elevator_and_its_margin_the_zagi_tables(report):
+    # The default wing (Zagi pitch data) runs out of elevon before CLmax (issue 10); its static margin
+    # measured on the flown model is -Cm_alpha / CL_alpha of its linear tables, 0.5675 / 3.5016.
+    _, rep = report
+    assert rep["stall_limit"] == "elevator"
+    assert rep["stall_elevator_deg"] == pytest.approx(25.0, abs=0.05)
+    assert rep["static_margin"] == pytest.approx(0.5675 / 3.5016, rel=0.01)
+
+
 def test_endurance_in_range(report):
     _, rep = report
     e1, e2 = rep["endurance_min_3s1p"], rep["endurance_min_3s2p"]
