@@ -75,3 +75,72 @@ def test_jsbsim_lift_and_drag_are_the_included_tables():
         qs = 0.5 * w.air_density() * v * v * 0.33
         assert lift == pytest.approx(qs * t.lift(alpha_deg, v), rel=2e-3)
         assert drag == pytest.approx(qs * t.drag(alpha_deg, v), rel=2e-3)
+
+
+# --- the aircraft report on the derived wing: issue 10's item 5 figures ---
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    import json
+
+    from experiments.aircraft_report import write_aircraft_report
+
+    out = tmp_path_factory.mktemp("aircraft_report_derived")
+    rep = write_aircraft_report(out, model=MODEL, quiet=True)
+    assert json.loads((out / "aircraft_report.json").read_text())["static_margin"] == rep["static_margin"]
+    return rep
+
+
+@pytest.mark.slow
+def test_elevon_trim_and_roll_reserve(report):
+    # Issue 10: cruise trims within 5 deg of neutral; at 9 m/s the up-going elevon keeps at least
+    # 10 deg of its 25 deg throw for roll (elevator_deg is trailing edge up).
+    rows = {round(r["airspeed_mps"]): r for r in report["trim"]}
+    assert abs(rows[11]["elevator_deg"]) <= 5.0
+    assert 25.0 - abs(rows[9]["elevator_deg"]) >= 10.0
+    # faster needs less trailing-edge-up elevon (positive static margin)
+    assert rows[9]["elevator_deg"] > rows[11]["elevator_deg"] > rows[13]["elevator_deg"] > rows[15]["elevator_deg"]
+
+
+@pytest.mark.slow
+def test_stall_is_the_lift_limit(report):
+    assert report["stall_limit"] == "lift"
+    assert report["stall_elevator_deg"] < 25.0 - 10.0  # elevon still free for roll at the stall
+    # level flight at the stall: the weight is carried by CL at that speed (thrust's share aside)
+    m = report["mass_properties_3s1p"]
+    rho = report["conditions"]["air_density_kg_m3"]
+    cl_weight = m["mass_kg"] * 9.80665 / (0.5 * rho * report["stall_speed_mps"] ** 2 * m["wing_area_m2"])
+    assert report["stall_cl"] == pytest.approx(cl_weight, rel=0.05)
+
+
+@pytest.mark.slow
+def test_static_margin_is_what_the_aero_tables_give(report):
+    # -dCm/dalpha over dCL/dalpha read off aero.xml at the cruise alpha (linear range, 11 m/s
+    # column), with the elevon terms at the trimmed deflection: the report measures the same margin
+    # on the flown JSBSim model; and it is the 7 % the CG was placed for (5-10 %, issue 10).
+    cruise = {round(r["airspeed_mps"]): r for r in report["trim"]}[11]
+    t = aero_tables(MODEL)
+    a = cruise["alpha_deg"]
+    de = -math.radians(cruise["elevator_deg"])  # aero file: de > 0 trailing edge down
+    cl_a = (t.lift(a + 1, 11.0) - t.lift(a - 1, 11.0)) / math.radians(2) + de * t.slope("CLde", a)
+    cm_a = (t.moment(a + 1, 11.0) - t.moment(a - 1, 11.0)) / math.radians(2) + de * t.slope("Cmde", a)
+    assert 0.05 <= report["static_margin"] <= 0.10
+    assert report["static_margin"] == pytest.approx(-cm_a / cl_a, rel=0.02)
+
+
+@pytest.mark.slow
+def test_stall_is_the_least_level_speed_over_alpha():
+    # The lift limit is a minimum of the level-flight speed over alpha (the trimmed CL peaks):
+    # either side of it the wing flies level only faster; the elevator is not at its stop.
+    from fdm.trim import level_at_alpha, min_level_speed
+
+    wing = JSBSimWing(WingParams(model=MODEL), WingInit(), seed=0)
+    stall, limit = min_level_speed(wing)
+    assert limit == "lift"
+    assert stall.residual < 1e-8 and abs(stall.elevator) < 1.0
+    for d in (-1.5, 1.5):
+        other = level_at_alpha(wing, stall.alpha_rad + math.radians(d))
+        assert other.airspeed_mps > stall.airspeed_mps + 0.005
+    # and the weight is carried at that speed: L + T sin(alpha) = m g
+    w = 0.799 * 9.80665
+    assert stall.lift_n + stall.thrust_n * math.sin(stall.alpha_rad) == pytest.approx(w, rel=2e-3)
