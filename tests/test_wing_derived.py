@@ -144,3 +144,29 @@ def test_stall_is_the_least_level_speed_over_alpha():
     # and the weight is carried at that speed: L + T sin(alpha) = m g
     w = 0.799 * 9.80665
     assert stall.lift_n + stall.thrust_n * math.sin(stall.alpha_rad) == pytest.approx(w, rel=2e-3)
+
+
+@pytest.mark.slow
+def test_imav2017_derived_converges_and_holds_altitude_and_airspeed(tmp_path):
+    # Issue 10's acceptance figures, on the derived wing (configs/imav2017_derived.yaml: the 6-DOF
+    # model, jsbsim.aircraft wing15_derived, its gains): converged within 60 s of engage, altitude
+    # within 3 m and airspeed within 1 m/s of their setpoints from engage on.
+    import json
+
+    import yaml
+
+    from experiments.cli import main
+
+    from .conftest import CONFIGS
+
+    out = tmp_path / "run"
+    assert main(["run", str(CONFIGS / "imav2017_derived.yaml"), "--out", str(out), "--quiet", "--no-plots"]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    cfg = yaml.safe_load((out / "config.yaml").read_text())
+    assert cfg["model"] == "jsbsim" and cfg["jsbsim"]["aircraft"] == MODEL
+    assert s["status"] == "ok" and s["model"] == "jsbsim"
+    assert s["convergence_time_s"] is not None and s["convergence_time_s"] <= 60.0
+    assert s["max_altitude_error_m"] <= 3.0
+    assert s["max_airspeed_error_mps"] <= 1.0
+    assert s["final_phase_error_max_rad"] <= 0.05
+    assert not s["left_area"]
