@@ -58,6 +58,11 @@ class DesignTargets:
     altitude_zeta: float = 0.9
     speed_wn: float = 0.8
     speed_zeta: float = 1.0
+    # nose-up elevator authority (normalised, 1 = the stop). wing15_derived flies with 0.35 (8.75 deg
+    # trailing edge up; trim 6.1 deg at its lift-limited stall, 2.2 deg at cruise): with the stop
+    # available a pitch-attitude loop held that wing in a deep stall after a lateral upset (i10a, classic
+    # loops). The default wing trims at 12.4 deg and keeps the stop.
+    max_elevator: float = 1.0
 
 
 def design_gains(c: PlantCoefficients, t: DesignTargets = DesignTargets()) -> Gains:
@@ -86,7 +91,7 @@ def design_gains(c: PlantCoefficients, t: DesignTargets = DesignTargets()) -> Ga
         pitch_kp=pitch_kp, pitch_ki=pitch_ki, pitch_kd=pitch_kd,
         alt_kp=alt_kp, alt_ki=alt_ki, speed_kp=speed_kp, speed_ki=speed_ki,
         pitch_trim_rad=c.pitch_trim_rad, elevator_trim=c.elevator_trim, throttle_trim=c.throttle_trim,
-        pitch_ff_per_rad_bank=pitch_ff,
+        pitch_ff_per_rad_bank=pitch_ff, max_elevator=t.max_elevator,
     )
 
 

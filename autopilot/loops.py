@@ -76,6 +76,8 @@ class Gains:
     pitch_ff_per_rad_bank: float  # extra pitch per unit (1/cos(phi) - 1): lift lost in a bank
     max_pitch_rad: float = math.radians(20.0)
     min_pitch_rad: float = math.radians(-15.0)
+    # nose-up elevator authority (normalised): 1 = the stop
+    max_elevator: float = 1.0
 
 
 def mix_elevons(elevator: float, aileron: float) -> tuple[float, float]:
@@ -115,6 +117,10 @@ class Autopilot:
         g = self.g
         bank_sp = clamp(bank_sp, -self.max_bank_rad, self.max_bank_rad)
         aileron = self.roll.update(bank_sp - phi, p, dt)
+        # the elevator travel the aileron leaves (mix_elevons gives roll priority) is the pitch loop's
+        # range, so that its integral stops when the mix, not its own clamp, takes the elevator away
+        room = 1.0 - abs(aileron)
+        self.pitch.pi.lo, self.pitch.pi.hi = -room, min(room, g.max_elevator)
         cphi = max(math.cos(phi), 0.5)
         if self.tecs is not None:
             theta_sp, throttle = self.tecs.update(dt, alt_sp, speed_sp, alt, climb_rate, airspeed, cphi)

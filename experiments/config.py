@@ -309,6 +309,8 @@ class AutopilotConfig(_Strict):
     altitude_zeta: PosFloat = 0.9
     speed_wn: PosFloat = 0.8
     speed_zeta: PosFloat = 1.0
+    # nose-up elevator authority, normalised (1 = the stop); configs/imav2017_derived.yaml: 0.35
+    max_elevator: Annotated[float, Field(gt=0.0, le=1.0)] = 1.0
     # classic: altitude -> pitch and airspeed -> throttle; tecs: total-energy control of both
     vertical: Literal["classic", "tecs"] = "tecs"
 

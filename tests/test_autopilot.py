@@ -37,6 +37,29 @@ def test_pi_anti_windup_stops_integrating_in_saturation():
     assert pi.update(-0.5, 0.01) < 1.0
 
 
+def test_pitch_loop_does_not_wind_up_while_the_mix_gives_its_travel_to_the_aileron():
+    from autopilot.loops import Autopilot
+
+    g = design_gains(COEFFS)
+    ap = Autopilot(g, max_bank_rad=math.radians(40.0))
+    # a large bank error saturates the aileron (room 0 for the elevator) while the nose is 10 deg low
+    for _ in range(120):
+        elevator, aileron, _ = ap.update(1 / 60, math.radians(40.0), 100.0, 11.0, 0.0, g.pitch_trim_rad - 0.17,
+                                         0.0, 0.0, 0.0, 100.0, 11.0)
+        left, right = mix_elevons(elevator, aileron)
+        assert aileron == 1.0 and elevator == 0.0 and (left, right) == (-1.0, 1.0)
+    assert ap.pitch.pi.i <= 1e-12  # nothing integrated for the travel the mix took away
+    # the default keeps the stop; a capped design (wing15_derived: 0.35) never passes its cap, however
+    # large the pitch error
+    assert DesignTargets().max_elevator == 1.0 and g.max_elevator == 1.0
+    g = design_gains(COEFFS, DesignTargets(max_elevator=0.35))
+    ap = Autopilot(g, max_bank_rad=math.radians(40.0))
+    for _ in range(300):
+        elevator, aileron, _ = ap.update(1 / 60, 0.0, 150.0, 11.0, 0.0, -0.5, 0.0, 0.0, 0.0, 100.0, 11.0)
+        assert elevator <= 0.35 + 1e-12
+    assert elevator == pytest.approx(0.35) and g.max_elevator == 0.35
+
+
 def test_elevon_mixing_keeps_roll_authority():
     assert mix_elevons(0.2, 0.1) == pytest.approx((0.1, 0.3))
     left, right = mix_elevons(0.9, 0.4)  # would need 1.3 on the right: the elevator gives way

@@ -1,6 +1,6 @@
 # imav2017 on the second aircraft, aircraft/wing15_derived (the wing15 airframe with aerodynamics derived
 # from its geometry, aircraft/README.md) in the 6-DOF model, with the gains found for it (branch i10a):
-# roll loop 16 rad/s for its dutch roll, guidance kd 0.5.
+# roll loop 16 rad/s for its dutch roll, guidance kd 0.5, nose-up elevator authority 0.35.
 name: imav2017_derived
 seed: 2017
 model: jsbsim
@@ -41,3 +41,4 @@ jsbsim:
   aircraft: wing15_derived
 autopilot:
   roll_wn: 16.0       # rad/s; at 10 the derived wing's 30 deg bank step overshot to 36 deg and settled in 2.6 s, at 16 in 1.6 s
+  max_elevator: 0.35  # 8.75 deg trailing edge up (cruise trim 2.2 deg, stall 6.1): the pitch loop cannot hold a deep stall
