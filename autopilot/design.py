@@ -132,3 +132,52 @@ def coefficients_from_linear_model(A, B, airspeed_mps: float, pitch_trim_rad: fl
         pitch_trim_rad=pitch_trim_rad, elevator_trim=elevator_trim, throttle_trim=throttle_trim,
         alpha_trim_rad=alpha_trim_rad,
     )
+
+
+def closed_loop_bank_step(A, B, g: Gains, bank_rad: float, dt_s: float, steps: int, substeps: int = 2,
+                          servo_lag_s: float = 0.03, servo_rate: float = 16.0):
+    """Bank (rad) at the end of each control tick after a bank step, from the full linear model with the
+    designed roll and pitch loops closed (throttle held): the independent truth for the 6-DOF roll lag.
+
+    x = u, v, w, p, q, r, phi, theta (A, B as ``fdm.linmodel``; inputs elevator, aileron, throttle,
+    normalised). The loops run as the autopilot's do: once a tick on the state at its start, with its
+    limits (aileron within +-1, the roll integral stopped while saturated; the elevator within the
+    travel the aileron leaves), the command held over the tick. The elevons are the model's servos:
+    first-order lag ``servo_lag_s`` then a rate limit (``servo_rate``, travel per second: 400 deg/s over
+    25 deg), stepped at the FDM rate (``substeps`` a tick), the airframe exact for a held deflection.
+    Unlike 2 zeta / wn of the reduced roll loop this keeps the sideslip (adverse yaw, dutch roll,
+    dihedral effect), the tick's delay and the saturation of a large step.
+    """
+    import numpy as np
+    from scipy.linalg import expm
+
+    from autopilot.loops import PIDRate, mix_elevons
+
+    P, Q, PHI, THETA = 3, 4, 6, 7
+    n = A.shape[0]
+    h = dt_s / substeps
+    M = np.zeros((n + 2, n + 2))
+    M[:n, :n] = A
+    M[:n, n:] = B[:, :2]
+    E = expm(M * h)
+    Ad, Bd = E[:n, :n], E[:n, n:]
+    roll = PIDRate(g.roll_kp, g.roll_ki, g.roll_kd, -1.0, 1.0)
+    pitch = PIDRate(g.pitch_kp, g.pitch_ki, g.pitch_kd, -1.0, 1.0)
+    x = np.zeros(n)
+    servo = np.array([0.0, 0.0])  # left, right elevon deviations from trim (normalised)
+    a_lag = 1.0 - np.exp(-h / servo_lag_s)
+    out = []
+    for _ in range(steps):
+        aileron = roll.update(bank_rad - x[PHI], x[P], dt_s)
+        room = 1.0 - abs(aileron)
+        pitch.pi.lo, pitch.pi.hi = -room - g.elevator_trim, min(room, g.max_elevator) - g.elevator_trim
+        elevator = pitch.update(-x[THETA], x[Q], dt_s)  # about its trim; theta_dot = q at phi 0
+        left, right = mix_elevons(elevator + g.elevator_trim, aileron)
+        cmd = np.array([left, right]) - g.elevator_trim
+        for _ in range(substeps):
+            step = np.clip(a_lag * (cmd - servo), -servo_rate * h, servo_rate * h)
+            servo = servo + step
+            de, da = (servo[0] + servo[1]) / 2.0, (servo[1] - servo[0]) / 2.0
+            x = Ad @ x + Bd @ np.array([de, da])
+        out.append(x[PHI])
+    return np.array(out)

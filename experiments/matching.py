@@ -37,7 +37,11 @@ def bank_step_response(cfg: Config, bank_deg: float = 20.0, seconds: float = 3.0
 def fit_roll_lag(cfg: Config, bank_deg: float = 20.0) -> float:
     """First-order time constant (s) of the 6-DOF bank response (delay included in the fit, then added)."""
     t, phi = bank_step_response(cfg, bank_deg)
-    target = math.radians(bank_deg)
+    return fit_lag(t, phi, math.radians(bank_deg))
+
+
+def fit_lag(t: np.ndarray, phi: np.ndarray, target: float) -> float:
+    """First-order lag plus pure delay fitted to a bank step response, returned as their sum (s)."""
 
     def resid(x):
         tau, t0 = x

@@ -170,3 +170,45 @@ def test_imav2017_derived_converges_and_holds_altitude_and_airspeed(tmp_path):
     assert s["max_airspeed_error_mps"] <= 1.0
     assert s["final_phase_error_max_rad"] <= 0.05
     assert not s["left_area"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["imav2017_derived", "imav2017"])
+def test_roll_lag_of_the_6dof_wing_is_its_closed_loop_linear_model(name):
+    """The 6-DOF wing's fitted roll lag against the same fit of the full linear model's bank step with the
+    designed loops closed (autopilot.design.closed_loop_bank_step: sideslip, servos, the tick's delay).
+
+    On the derived wing 2 zeta / wn of the reduced roll loop (0.10 s at 16 rad/s) is not the truth: its
+    adverse yaw throws 20 deg of sideslip in the step and its dihedral effect rolls it back. The default
+    wing (imav2017) is held to the same truth here; its test against 2 zeta / wn stays in test_autopilot.
+    """
+    import numpy as np
+
+    from autopilot.design import (DesignTargets, closed_loop_bank_step, coefficients_from_linear_model,
+                                  design_gains)
+    from experiments.config import load_config
+    from experiments.matching import fit_lag, fit_roll_lag
+    from fdm.jsbsim_wing import GeodeticOrigin
+    from fdm.linmodel import control_matrix, state_matrix
+    from fdm.trim import trim_level
+
+    from .conftest import CONFIGS
+
+    cfg = load_config(CONFIGS / f"{name}.yaml")
+    a, o = cfg.aircraft[0], cfg.origin
+    wing = JSBSimWing(WingParams(model=cfg.jsbsim.aircraft, pack=cfg.jsbsim.pack,
+                                 origin=GeodeticOrigin(o.lat_deg, o.lon_deg, o.alt_m)), WingInit(), seed=1)
+    tp = trim_level(wing, a.airspeed_mps)
+    A, B = state_matrix(wing, tp), control_matrix(wing, tp)
+    c = coefficients_from_linear_model(A, B, a.airspeed_mps, tp.pitch_rad, tp.elevator, tp.throttle, tp.alpha_rad)
+    g = design_gains(c, DesignTargets(**cfg.autopilot.design_targets()))
+    dt = cfg.step_s
+    substeps = int(round(cfg.jsbsim.fdm_rate_hz / cfg.jsbsim.control_rate_hz))
+    n = int(round(3.0 / dt))
+    bank = math.radians(20.0)
+    phi = closed_loop_bank_step(A, B, g, bank, dt, n, substeps)
+    tau_lin = fit_lag(dt * np.arange(1, n + 1), phi, bank)
+    tau = fit_roll_lag(cfg)
+    assert tau == pytest.approx(tau_lin, rel=0.15)
+    # and the linear model's own step settles on the setpoint
+    assert abs(phi[-1] - bank) < math.radians(1.0)
