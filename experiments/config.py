@@ -291,6 +291,11 @@ class JSBSimConfig(_Strict):
 
     @model_validator(mode="after")
     def _rates(self):
+        # a JSBSim model folder under aircraft/ (wing15, wing15_derived), as the adapter loads it
+        models = Path(__file__).resolve().parents[1] / "aircraft"
+        if not (models / self.aircraft / f"{self.aircraft}.xml").is_file():
+            have = sorted(d.name for d in models.iterdir() if (d / f"{d.name}.xml").is_file())
+            raise ValueError(f"aircraft: no JSBSim model {self.aircraft!r} under aircraft/ (have: {', '.join(have)})")
         ratio = self.fdm_rate_hz / self.control_rate_hz
         if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
             raise ValueError(f"control_rate_hz: must divide fdm_rate_hz ({self.fdm_rate_hz}), got {self.control_rate_hz}")

@@ -48,6 +48,7 @@ CASES = [
      "formation.graph.desired_phase_deg: has 1 entries"),
     ("period not a multiple of dt", _with(["formation", "period_s"], 0.55555), "formation.period_s:"),
     ("not a mapping", "- 1\n- 2\n", "top level must be a mapping"),
+    ("unknown aircraft model", _with(["jsbsim"], {"aircraft": "nope"}), "jsbsim.aircraft: no JSBSim model 'nope'"),
 ]
 
 
