@@ -6,7 +6,7 @@ Measures the runner's own loop (GVF, fleet step, matrix consensus at 2 Hz, loggi
 in the same run, a per-aircraft loop written the way single-aircraft demo scripts are (one small
 NumPy computation per aircraft per step) for the ratio. Prints microseconds per aircraft-step:
 "whole run" divides the wall time of a run by its aircraft-steps (set-up included); "marginal" is
-the cost of one more step, from the difference of a run and one twice as long (set-up cancels).
+the cost of one more step, from the difference of the loop times of a run and one twice as long.
 
     python bench/bench_kinematic.py [--quick]
 """
@@ -86,7 +86,9 @@ def main() -> None:
         r2 = simulate(cfg.model_copy(update={"duration_s": 2 * duration}))
         steps = cfg.ticks(duration)
         us = r.wall_time_s / (steps * n) * 1e6
-        marginal = (r2.wall_time_s - r.wall_time_s) / (steps * n) * 1e6
+        # the loop's own time (summary timing.loop_s): the set-up, which varies by tenths of a second from run to
+        # run at 10 000 aircraft (config dump, per-aircraft streams), would otherwise swamp the difference
+        marginal = (r2.loop_s - r.loop_s) / (steps * n) * 1e6
         results[(n, nav)] = marginal
         print(f"{n:>7} {nav:>6} {steps:>7} {r.wall_time_s:>8.3f} {us:>21.4f} {marginal:>9.4f} {duration / r.wall_time_s:>12.1f}")
     n_ref, steps_ref = 100, 200 if not args.quick else 50
