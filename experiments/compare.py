@@ -125,7 +125,8 @@ def history_difference(kin: xr.Dataset, six: xr.Dataset) -> dict:
     n = min(kin.sizes["time"], six.sizes["time"])
     t = kin.time.values[:n]
     after = t >= engage - 1e-9
-    d = np.abs(kin.edge_error_rad.values[:n] - six.edge_error_rad.values[:n])[after]
+    # the edge errors are wrapped to (-pi, pi]: two histories either side of +-pi are close, not 2 pi apart
+    d = np.abs(np.angle(np.exp(1j * (kin.edge_error_rad.values[:n] - six.edge_error_rad.values[:n]))))[after]
     d = d[np.all(np.isfinite(d), axis=1)]
     if not d.size:
         return {"phase_error_gap_max_rad": None, "phase_error_gap_rms_rad": None}

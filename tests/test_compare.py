@@ -183,3 +183,18 @@ def test_6dof_in_light_turbulence_degrades_boundedly(vertical):
     assert sj["max_altitude_error_m"] < alt_bound and sj["max_airspeed_error_mps"] < speed_bound
     # the gusts are what differs: the same scenario without them is the steady-wind match above
     assert steady_rms > 4 * float(np.sqrt(np.mean(kin.edge_error_rad.values[_steady(kin)] ** 2)))
+
+
+def test_history_gap_is_taken_on_the_circle_not_across_the_wrap():
+    """Regression: edge errors either side of +-pi (3.1 and -3.1 rad) are 0.083 rad apart, not 6.2."""
+    import xarray as xr
+
+    from experiments.compare import history_difference
+
+    def ds(values):
+        return xr.Dataset({"edge_error_rad": (("time", "edge"), np.array(values, dtype=float))},
+                          coords={"time": [0.0, 1.0, 2.0]}, attrs={"engage_s": 0.0})
+
+    h = history_difference(ds([[3.1], [0.2], [-0.1]]), ds([[-3.1], [0.15], [-0.1]]))
+    assert h["phase_error_gap_max_rad"] == pytest.approx(2 * math.pi - 6.2, abs=1e-12)
+    assert h["phase_error_gap_rms_rad"] == pytest.approx(math.sqrt(((2 * math.pi - 6.2) ** 2 + 0.05**2) / 3), abs=1e-12)
