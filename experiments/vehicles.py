@@ -185,11 +185,12 @@ class SixDofVehicles:
         self._sd = (math.radians(s.attitude_noise_deg), math.radians(s.attitude_noise_deg),
                     math.radians(s.rate_noise_dps), math.radians(s.rate_noise_dps), math.radians(s.rate_noise_dps),
                     s.altitude_noise_m, s.airspeed_noise_mps, s.climb_rate_noise_mps)
-        for i, a in enumerate(cfg.aircraft):
+        for a in cfg.aircraft:
             tp, coeffs, gains = trimmed_design(j.aircraft, j.pack, a.airspeed_mps, origin, targets)
-            # one JSBSim seed per aircraft, or one for all when its own turbulence is identical (same gusts in time)
+            # one JSBSim seed per aircraft id (paired across fleets, as the sensors' streams are), or one for
+            # all when JSBSim's own turbulence is identical (same gusts in time)
             identical = t is not None and t.correlation == "identical"
-            seq = np.random.SeedSequence(cfg.seed, spawn_key=(STREAM_WING,) if identical else (STREAM_WING, i))
+            seq = np.random.SeedSequence(cfg.seed, spawn_key=(STREAM_WING,) if identical else (STREAM_WING, a.id))
             wing = JSBSimWing(params, wing_init(tp, a.east_m, a.north_m, a.alt_m, a.heading_rad, soc=j.initial_soc),
                               seed=int(seq.generate_state(1)[0] % 2**31), wind_enu_mps=(we, wn, 0.0), turbulence=turb)
             self.wings.append(wing)

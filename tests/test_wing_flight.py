@@ -7,9 +7,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from pathlib import Path
+
 from experiments.aircraft_report import fly_turn
 from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, G0, JSBSimWing, Turbulence, WingInit, WingParams
 from fdm.trim import trim_level, trim_turn, wing_init
+
+CONFIGS = Path(__file__).resolve().parents[1] / "experiments" / "configs"
 
 
 @pytest.fixture(scope="module")
@@ -155,3 +159,21 @@ def test_regression_no_throttle_step_spike():
         thrust.append(w.state().thrust_n)
     assert max(thrust) <= thrust[-1] * 1.02
     assert thrust[0] < 0.1 * thrust[-1]
+
+
+def test_jsbsim_seed_follows_the_aircraft_id_not_its_place_in_the_list():
+    # JSBSim's own turbulence draws from each wing's seed: aircraft 1 keeps its gusts when the
+    # fleet is listed in another order (as its GPS, airspeed and sensor-noise streams do).
+    from experiments.config import load_config
+    from experiments.vehicles import SixDofVehicles
+
+    over = ["model=jsbsim", "wind.turbulence.source=jsbsim", "wind.turbulence.correlation=independent"]
+    seeds = []
+    for order in ("1,2,3", "3,1,2"):
+        cfg = load_config(CONFIGS / "imav2017.yaml", over)
+        by_id = {a.id: a for a in cfg.aircraft}
+        cfg = cfg.model_copy(update={"aircraft": [by_id[int(k)] for k in order.split(",")]})
+        veh = SixDofVehicles(cfg)
+        seeds.append({a.id: w.seed for a, w in zip(cfg.aircraft, veh.wings)})
+    assert seeds[0] == seeds[1]
+    assert len(set(seeds[0].values())) == 3
