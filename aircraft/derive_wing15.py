@@ -1,8 +1,8 @@
 """Derive wing15's aerodynamic coefficients from its geometry and write the JSBSim aerodynamics of the
-second model, aircraft/wing15_derived (the default aircraft/wing15 keeps the Zagi-based set).
+default model, aircraft/wing15 (aircraft/wing15_zagi keeps the Zagi-based set it flew on before).
 
     pip install -e '.[derive]'
-    python aircraft/derive_wing15.py            # writes aircraft/wing15_derived/aero.xml, prints a summary
+    python aircraft/derive_wing15.py            # writes aircraft/wing15/aero.xml, prints a summary
     python aircraft/derive_wing15.py --check    # exit 1 if the committed file differs
 
 Geometry (aircraft/README.md): span 1.50 m, area 0.33 m^2, taper 0.5, leading-edge sweep 25 deg,
@@ -41,7 +41,7 @@ import numpy as np
 import aerosandbox as asb
 
 HERE = Path(__file__).resolve().parent
-OUT = HERE / "wing15_derived" / "aero.xml"
+OUT = HERE / "wing15" / "aero.xml"
 
 # --- geometry (aircraft/README.md) ---
 SPAN_M = 1.50
@@ -327,7 +327,7 @@ def render(d: dict) -> str:
     i8 = "        "
     head = f"""<?xml version="1.0"?>
 <!--
-  wing15_derived aerodynamics, WRITTEN BY aircraft/derive_wing15.py (AeroSandbox {asb.__version__}): do not edit,
+  wing15 aerodynamics, WRITTEN BY aircraft/derive_wing15.py (AeroSandbox {asb.__version__}): do not edit,
   re-run the script. Geometry and method: the script's docstring and aircraft/README.md.
   Moment reference = CG at x {d['x_cg']:.4f} m aft of the root leading edge (vortex-lattice neutral
   point {d['x_np']:.4f} m minus a {STATIC_MARGIN:.0%} static margin of the {MAC_M:.4f} m MAC).

@@ -7,7 +7,8 @@ times slower than the loop it drives (bandwidth separation), so the inner loop l
 
     roll:      phi/da       = a_phi2 / (s (s + a_phi1))          a_phi1 = -Lp, a_phi2 = L_da
     pitch:     theta/de     = a_th3 / (s^2 + a_th1 s + a_th2)      a_th1 = -Mq, a_th2 = -M_theta (via alpha), a_th3 = M_de
-    altitude:  h/theta      ~ V / s                                 (theta loop closed, DC gain K_theta)
+    altitude:  h/theta      ~ V / s                                 (theta loop closed, DC gain K_theta),
+               damped by the sensed climb rate (kd K V = climb_rate_wn)
     airspeed:  V/dt         = a_V2 / (s + a_V1)                      a_V1 = -Xu, a_V2 = dV_dot/d throttle
 
 The coefficients come from finite differences of the JSBSim wing (``fdm.jsbsim_wing`` through
@@ -43,9 +44,12 @@ class PlantCoefficients:
 class DesignTargets:
     """Stated targets: natural frequencies (rad/s), damping ratios, separations and limits."""
 
-    # bank 0 -> 30 deg must settle to 2 deg within 2 s; at 7 rad/s the lightly damped dutch roll
-    # (zeta 0.18, 3.1 rad/s, no rudder) kept the bank 2-5 deg off for 2.4 s: measured, see tests
-    roll_wn: float = 10.0
+    # bank 0 -> 30 deg must settle to 2 deg within 2 s. The wing's adverse yaw (Cn_p -0.07 against
+    # Cn_beta 0.012 at cruise) throws 20 deg of sideslip in that step, and its dutch roll (zeta 0.15,
+    # 3.2 rad/s, no rudder) rolls it back through Cl_beta -0.08: at 10 rad/s the bank overshot to
+    # 36 deg and settled in 2.6 s, at 14 in 2.05 s, at 16 in 1.6 s (measured, see tests). The fitted
+    # first-order roll lag stays near 0.13 s whatever the gain (the sideslip's share).
+    roll_wn: float = 16.0
     roll_zeta: float = 0.8
     roll_ki_fraction: float = 0.1  # integral zero a decade below the crossover
     # above the airframe's short period (|lambda| ~ 10.6 rad/s); in a bank the dutch roll's yaw shows
@@ -56,13 +60,22 @@ class DesignTargets:
     pitch_ki_fraction: float = 0.1
     altitude_wn: float = 0.6  # 20x below the pitch loop; a 10 m step settles within ~10 s
     altitude_zeta: float = 0.9
+    # classic loop: the sensed climb rate (low-passed 0.5 s) fed back to pitch, kd = climb_rate_wn / (K V),
+    # i.e. the rate feedback alone would close a climb-rate loop at 1 rad/s. h/theta ~ K V / s leaves out
+    # the flight path's lag and the phugoid (0.97 rad/s, zeta 0.14): holding the altitude with the
+    # attitude alone, the wing's bank swung +-16 deg round the imav2017 circle under the classic loops
+    # and never converged; with the damping 2-3 deg. The TECS's pitch channel gets the same term
+    # (tecs_balance_kp; it was 1, i.e. 1/V a m/s). The altitude PI stays placed on K V / s: placing it
+    # on the damped plant instead triples kp and the baro noise with it.
+    climb_rate_wn: float = 1.0
     speed_wn: float = 0.8
     speed_zeta: float = 1.0
-    # nose-up elevator authority (normalised, 1 = the stop). wing15_derived flies with 0.35 (8.75 deg
-    # trailing edge up; trim 6.1 deg at its lift-limited stall, 2.2 deg at cruise): with the stop
-    # available a pitch-attitude loop held that wing in a deep stall after a lateral upset (i10a, classic
-    # loops). The default wing trims at 12.4 deg and keeps the stop.
-    max_elevator: float = 1.0
+    # nose-up elevator authority (normalised, 0.35 = 8.75 deg trailing edge up): the wing trims at 6.1 deg
+    # at its lift-limited stall (aircraft-report), 2.2 deg at cruise. With the stop (25 deg) available a
+    # pitch-attitude loop held it in a deep stall after a lateral upset (nose 40-60 deg down, alpha
+    # 32 deg, full up elevon, classic loops, imav2017); capped, it cannot. wing15_zagi (12.4 deg at
+    # cruise) needs the stop: 1.0.
+    max_elevator: float = 0.35
 
 
 def design_gains(c: PlantCoefficients, t: DesignTargets = DesignTargets()) -> Gains:
@@ -79,8 +92,12 @@ def design_gains(c: PlantCoefficients, t: DesignTargets = DesignTargets()) -> Ga
     k_theta_dc = c.a_th3 * pitch_kp / (c.a_th2 + c.a_th3 * pitch_kp)
     # altitude: h/theta_sp ~ K V / s, PI -> s^2 + K V kp s + K V ki
     w_h = t.altitude_wn
-    alt_kp = 2.0 * t.altitude_zeta * w_h / (k_theta_dc * c.airspeed_mps)
-    alt_ki = w_h**2 / (k_theta_dc * c.airspeed_mps)
+    kv = k_theta_dc * c.airspeed_mps
+    alt_kp = 2.0 * t.altitude_zeta * w_h / kv
+    alt_ki = w_h**2 / kv
+    alt_kd = t.climb_rate_wn / kv
+    # the TECS's pitch channel acts on (h_dot error) / V: the same climb-rate damping is kp = climb_rate_wn / K
+    tecs_balance_kp = t.climb_rate_wn / k_theta_dc
     # airspeed: PI on a first-order plant -> s^2 + (a1 + a2 kp) s + a2 ki
     speed_kp = max(0.0, (2.0 * t.speed_zeta * t.speed_wn - c.a_v1) / c.a_v2)
     speed_ki = t.speed_wn**2 / c.a_v2
@@ -89,7 +106,8 @@ def design_gains(c: PlantCoefficients, t: DesignTargets = DesignTargets()) -> Ga
     return Gains(
         roll_kp=roll_kp, roll_ki=roll_ki, roll_kd=roll_kd,
         pitch_kp=pitch_kp, pitch_ki=pitch_ki, pitch_kd=pitch_kd,
-        alt_kp=alt_kp, alt_ki=alt_ki, speed_kp=speed_kp, speed_ki=speed_ki,
+        alt_kp=alt_kp, alt_ki=alt_ki, alt_kd=alt_kd, tecs_balance_kp=tecs_balance_kp,
+        speed_kp=speed_kp, speed_ki=speed_ki,
         pitch_trim_rad=c.pitch_trim_rad, elevator_trim=c.elevator_trim, throttle_trim=c.throttle_trim,
         pitch_ff_per_rad_bank=pitch_ff, max_elevator=t.max_elevator,
     )

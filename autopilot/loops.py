@@ -78,6 +78,8 @@ class Gains:
     min_pitch_rad: float = math.radians(-15.0)
     # nose-up elevator authority (normalised): 1 = the stop
     max_elevator: float = 1.0
+    alt_kd: float = 0.0  # rad pitch per m/s of sensed climb rate (the classic altitude loop's damping)
+    tecs_balance_kp: float = 1.0  # TECS pitch per unit energy-balance error (the same damping: kd V)
 
 
 def mix_elevons(elevator: float, aileron: float) -> tuple[float, float]:
@@ -97,7 +99,7 @@ class Autopilot:
 
     roll:     aileron = PID(phi_sp - phi) with roll-rate damping
     pitch:    elevator = trim + PID(theta_sp - theta) with Euler pitch-rate damping
-    altitude: theta_sp = theta_trim + ff (1/cos(phi) - 1) + PI(h_sp - h), clamped
+    altitude: theta_sp = theta_trim + ff (1/cos(phi) - 1) + PI(h_sp - h) - kd h_dot, clamped
     airspeed: throttle = trim + PI(V_sp - V)
     or, with a TECS, pitch setpoint and throttle from the energy controller.
     """
@@ -108,7 +110,9 @@ class Autopilot:
         self.tecs = tecs
         self.roll = PIDRate(g.roll_kp, g.roll_ki, g.roll_kd, -1.0, 1.0)
         self.pitch = PIDRate(g.pitch_kp, g.pitch_ki, g.pitch_kd, -1.0, 1.0)
-        self.alt = PI(g.alt_kp, g.alt_ki, g.min_pitch_rad - g.pitch_trim_rad, g.max_pitch_rad - g.pitch_trim_rad)
+        self.alt = PIDRate(g.alt_kp, g.alt_ki, g.alt_kd, g.min_pitch_rad - g.pitch_trim_rad,
+                           g.max_pitch_rad - g.pitch_trim_rad)
+        self._climb_f: float | None = None  # the sensed climb rate, low-passed
         self.speed = PI(g.speed_kp, g.speed_ki, -g.throttle_trim, 1.0 - g.throttle_trim)
 
     def update(self, dt: float, bank_sp: float, alt_sp: float, speed_sp: float, phi: float, theta: float,
@@ -126,7 +130,12 @@ class Autopilot:
             theta_sp, throttle = self.tecs.update(dt, alt_sp, speed_sp, alt, climb_rate, airspeed, cphi)
         else:
             theta_sp = g.pitch_trim_rad + g.pitch_ff_per_rad_bank * (1.0 / cphi - 1.0)
-            theta_sp = clamp(theta_sp + self.alt.update(alt_sp - alt, dt), g.min_pitch_rad, g.max_pitch_rad)
+            # the sensed climb rate, low-passed (0.5 s, as the TECS does), damps the altitude loop
+            if self._climb_f is None:
+                self._climb_f = climb_rate
+            self._climb_f += dt / (0.5 + dt) * (climb_rate - self._climb_f)
+            theta_sp = clamp(theta_sp + self.alt.update(alt_sp - alt, self._climb_f, dt), g.min_pitch_rad,
+                             g.max_pitch_rad)
             throttle = g.throttle_trim + self.speed.update(speed_sp - airspeed, dt)
         # damp the Euler pitch rate theta_dot = q cos(phi) - r sin(phi), not q: in a bank q also carries
         # the turn (and the dutch roll's yaw rate), which the pitch loop must leave alone
@@ -153,10 +162,12 @@ class TECS:
         self.k_v = speed_wn
         self.max_climb = max_climb_mps
         thr_per_ste = 9.80665 / a_v2
-        # unit proportional gains (an energy-rate error of 0.1 asks for the thrust that makes it up),
+        # throttle: unit proportional gain (an energy-rate error of 0.1 asks for the thrust that makes it
+        # up); pitch: the classic loop's climb-rate damping (kp / V rad a m/s of climb-rate error);
         # integrals at half the speed bandwidth; no faster: V_dot comes from a noisy airspeed
         self.total = PI(thr_per_ste, 0.5 * speed_wn * thr_per_ste, -g.throttle_trim, 1.0 - g.throttle_trim)
-        self.balance = PI(1.0, 0.5 * speed_wn, g.min_pitch_rad - g.pitch_trim_rad, g.max_pitch_rad - g.pitch_trim_rad)
+        self.balance = PI(g.tecs_balance_kp, 0.5 * speed_wn, g.min_pitch_rad - g.pitch_trim_rad,
+                          g.max_pitch_rad - g.pitch_trim_rad)
         self._v_prev: float | None = None
         self._v_dot = 0.0
         self._h_dot: float | None = None

@@ -96,7 +96,7 @@ class TrajectoryConfig(_Strict):
 
 class GuidanceConfig(_Strict):
     ke: PosFloat = 1.0e-3  # 1/m^2, on phi = dx^2 + dy^2 - R^2
-    kd: PosFloat = 0.8  # 1/s (1.0 sets the 6-DOF wing oscillating in bank: measured)
+    kd: PosFloat = 0.6  # 1/s (0.7-0.8 set the 6-DOF wing oscillating in bank: measured, configs/imav2017.yaml)
     max_bank_deg: Annotated[float, Field(gt=0.0, lt=85.0)] = 40.0
     rate_hz: PosFloat = 20.0  # GVF task rate (Paparazzi runs it in navigation, 16-20 Hz)
 
@@ -291,7 +291,7 @@ class JSBSimConfig(_Strict):
 
     @model_validator(mode="after")
     def _rates(self):
-        # a JSBSim model folder under aircraft/ (wing15, wing15_derived), as the adapter loads it
+        # a JSBSim model folder under aircraft/ (wing15, wing15_zagi), as the adapter loads it
         models = Path(__file__).resolve().parents[1] / "aircraft"
         if not (models / self.aircraft / f"{self.aircraft}.xml").is_file():
             have = sorted(d.name for d in models.iterdir() if (d / f"{d.name}.xml").is_file())
@@ -306,7 +306,7 @@ class AutopilotConfig(_Strict):
     """Design targets of the 6-DOF autopilot (natural frequencies in rad/s, damping ratios); the gains
     are computed from the trimmed linear model of the wing (autopilot/design.py)."""
 
-    roll_wn: PosFloat = 10.0
+    roll_wn: PosFloat = 16.0
     roll_zeta: PosFloat = 0.8
     pitch_wn: PosFloat = 16.0
     pitch_zeta: PosFloat = 0.7
@@ -314,8 +314,11 @@ class AutopilotConfig(_Strict):
     altitude_zeta: PosFloat = 0.9
     speed_wn: PosFloat = 0.8
     speed_zeta: PosFloat = 1.0
-    # nose-up elevator authority, normalised (1 = the stop); configs/imav2017_derived.yaml: 0.35
-    max_elevator: Annotated[float, Field(gt=0.0, le=1.0)] = 1.0
+    # classic loop's climb-rate damping and the TECS's pitch gain: a climb-rate loop of this bandwidth
+    climb_rate_wn: PosFloat = 1.0
+    # nose-up elevator authority, normalised (1 = the stop): 8.75 deg, 2.65 deg past the trim at the
+    # lift-limited stall; wing15_zagi (configs/imav2017_zagi.yaml) trims at 12.4 deg and needs 1.0
+    max_elevator: Annotated[float, Field(gt=0.0, le=1.0)] = 0.35
     # classic: altitude -> pitch and airspeed -> throttle; tecs: total-energy control of both
     vertical: Literal["classic", "tecs"] = "tecs"
 

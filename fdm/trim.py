@@ -206,7 +206,7 @@ def level_at_alpha(wing: JSBSimWing, alpha_rad: float, tol: float = 1e-5, x0=Non
                  [3.0, -0.3, -1.0, -1.0, 0.0, -_BANK], [25.0, 0.3, 1.0, 1.0, 1.0, _BANK], tol)
 
 
-# Upper end of the lift-limit search: past it the derived tables (aircraft/wing15_derived/aero.xml)
+# Upper end of the lift-limit search: past it the derived tables (aircraft/wing15/aero.xml)
 # blend into a flat plate. The solver bounds of the other trims keep _ALPHA_MAX_RAD.
 _ALPHA_SEARCH_MAX_RAD = math.radians(24.0)
 

@@ -1,4 +1,4 @@
-"""Read aircraft/wing15_derived/aero.xml (the script-written JSBSim aerodynamics) with ElementTree, for
+"""Read aircraft/wing15/aero.xml (the script-written JSBSim aerodynamics) with ElementTree, for
 tests that check JSBSim and the reports against the tables themselves."""
 
 from __future__ import annotations
@@ -56,5 +56,5 @@ class AeroTables:
 
 
 @functools.cache
-def aero_tables(model: str = "wing15_derived") -> AeroTables:
+def aero_tables(model: str = "wing15") -> AeroTables:
     return AeroTables(ET.parse(DEFAULT_AIRCRAFT_DIR / model / "aero.xml").getroot())

@@ -49,15 +49,16 @@ def test_pitch_loop_does_not_wind_up_while_the_mix_gives_its_travel_to_the_ailer
         left, right = mix_elevons(elevator, aileron)
         assert aileron == 1.0 and elevator == 0.0 and (left, right) == (-1.0, 1.0)
     assert ap.pitch.pi.i <= 1e-12  # nothing integrated for the travel the mix took away
-    # the default keeps the stop; a capped design (wing15_derived: 0.35) never passes its cap, however
-    # large the pitch error
-    assert DesignTargets().max_elevator == 1.0 and g.max_elevator == 1.0
-    g = design_gains(COEFFS, DesignTargets(max_elevator=0.35))
-    ap = Autopilot(g, max_bank_rad=math.radians(40.0))
-    for _ in range(300):
-        elevator, aileron, _ = ap.update(1 / 60, 0.0, 150.0, 11.0, 0.0, -0.5, 0.0, 0.0, 0.0, 100.0, 11.0)
-        assert elevator <= 0.35 + 1e-12
-    assert elevator == pytest.approx(0.35) and g.max_elevator == 0.35
+    # the default design is capped (0.35) and never passes its cap, however large the pitch error; a
+    # design with the stop (wing15_zagi: 1.0) reaches it
+    assert DesignTargets().max_elevator == 0.35 and g.max_elevator == 0.35
+    for cap in (0.35, 1.0):
+        g = design_gains(COEFFS, DesignTargets(max_elevator=cap))
+        ap = Autopilot(g, max_bank_rad=math.radians(40.0))
+        for _ in range(300):
+            elevator, aileron, _ = ap.update(1 / 60, 0.0, 150.0, 11.0, 0.0, -0.5, 0.0, 0.0, 0.0, 100.0, 11.0)
+            assert elevator <= cap + 1e-12
+        assert elevator == pytest.approx(cap) and g.max_elevator == cap
 
 
 def test_elevon_mixing_keeps_roll_authority():
@@ -174,13 +175,16 @@ def test_autopilot_config_defaults_are_the_design_defaults():
 
 
 @pytest.mark.slow
-def test_roll_lag_of_the_6dof_wing_is_its_designed_bandwidth():
-    """The fitted first-order lag is close to 2 zeta / wn of the designed roll loop (0.16 s)."""
+def test_roll_lag_of_the_zagi_wing_is_its_designed_bandwidth():
+    """On wing15_zagi (stiff in yaw, Cn_beta 0.026) the fitted first-order lag is close to 2 zeta / wn
+    of the designed roll loop (0.16 s at 10 rad/s). The default wing's sideslip makes that no truth:
+    its lag is held to the closed-loop linear model (tests/test_wing_aero.py)."""
     from experiments.config import load_config
     from experiments.matching import fit_roll_lag
 
-    tau = fit_roll_lag(load_config(CONFIGS / "imav2017.yaml"))
-    t = DesignTargets()
+    cfg = load_config(CONFIGS / "imav2017_zagi.yaml")
+    tau = fit_roll_lag(cfg)
+    t = DesignTargets(**cfg.autopilot.design_targets())
     assert tau == pytest.approx(2 * t.roll_zeta / t.roll_wn, rel=0.25)
 
 

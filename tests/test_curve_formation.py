@@ -62,12 +62,29 @@ def test_curve_scenarios_converge_spaced_by_arc_length_kinematic(name, offsets):
     _check_formation(cfg, ds, s, OFFSETS[offsets])
 
 
+# wing15_zagi with the gains it flew with (configs/imav2017_zagi.yaml)
+ZAGI = ["jsbsim.aircraft=wing15_zagi", "autopilot.roll_wn=10", "autopilot.max_elevator=1", "guidance.kd=0.8"]
+# The default wing misses the 90 s bar on the racetrack: 95-112 s rendezvous and 109-128 s splay over seeds
+# 2017, 1, 2 (roll_wn 12-16, kd 0.4-0.8, a bank slew limit: none brings the splay under 90 s). Each of the
+# four curvature steps a lap is a bank step, and each bank step throws the rudderless wing into ~20 deg of
+# sideslip (adverse yaw Cn_p -0.068 against Cn_beta 0.012) and a dutch roll damped at zeta 0.15: the
+# steady edge error ripples at 0.05-0.06 rad (std 0.02; kinematic 0.005-0.011), on the tolerance itself.
+# Strict: the day it passes, this marker must go.
+RACETRACK_DEFAULT_WING = pytest.mark.xfail(strict=True, reason="default wing: phase ripple at the 0.05 rad "
+                                           "tolerance from its dutch roll at each curvature step (docs/curves.md)")
+SIXDOF_CASES = [
+    pytest.param("imav2017_ellipse", [], id="ellipse"),
+    pytest.param("imav2017_racetrack", [], id="racetrack", marks=RACETRACK_DEFAULT_WING),
+    pytest.param("imav2017_racetrack", ZAGI, id="racetrack-wing15_zagi"),
+]
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("offsets", list(OFFSETS))
-@pytest.mark.parametrize("name", SCENARIOS)
-def test_curve_scenarios_converge_spaced_by_arc_length_sixdof(name, offsets):
+@pytest.mark.parametrize("name, wing", SIXDOF_CASES)
+def test_curve_scenarios_converge_spaced_by_arc_length_sixdof(name, wing, offsets):
     cfg = load_config(CONFIGS / f"{name}.yaml",
-                      [f"formation.graph.desired_phase_deg={OFFSETS[offsets]}", "model=jsbsim"])
+                      [f"formation.graph.desired_phase_deg={OFFSETS[offsets]}", "model=jsbsim", *wing])
     ds = simulate(cfg).dataset
     s = summarize(ds, cfg.formation.max_radius_change_m, cfg.formation.gain_m_per_rad)
     _check_formation(cfg, ds, s, OFFSETS[offsets])

@@ -1,4 +1,4 @@
-"""aircraft/wing15_derived/aero.xml is what aircraft/derive_wing15.py writes from the geometry.
+"""aircraft/wing15/aero.xml is what aircraft/derive_wing15.py writes from the geometry.
 
 Needs the optional extra (pip install -e '.[derive]'): AeroSandbox's vortex lattice and NeuralFoil.
 Skipped only when AeroSandbox is absent.
@@ -32,11 +32,11 @@ def derived(derive):
 
 
 def test_committed_aero_xml_is_what_the_script_writes(derive, derived):
-    assert (DEFAULT_AIRCRAFT_DIR / "wing15_derived" / "aero.xml").read_text() == derive.render(derived)
+    assert (DEFAULT_AIRCRAFT_DIR / "wing15" / "aero.xml").read_text() == derive.render(derived)
 
 
 def test_model_cg_is_the_derivation_cg(derive, derived):
-    root = ET.parse(DEFAULT_AIRCRAFT_DIR / "wing15_derived" / "wing15_derived.xml").getroot()
+    root = ET.parse(DEFAULT_AIRCRAFT_DIR / "wing15" / "wing15.xml").getroot()
     x_cg = float(root.find("mass_balance/location[@name='CG']/x").text)
     assert x_cg == pytest.approx(derived["x_cg"], abs=5e-5)
     assert derived["x_np"] - derived["x_cg"] == pytest.approx(derive.STATIC_MARGIN * derive.MAC_M, rel=1e-9)

@@ -25,20 +25,35 @@ def _cruise_init(tp, **kw):
     return replace(wing_init(tp, soc=0.5), **kw)
 
 
-def test_imav_circle_radius_clockwise():
-    # 11 m/s at 22.3 deg bank, flown for one revolution in JSBSim: R = V^2 / (g tan phi) = 30 m.
-    t = fly_turn("wing15", DEFAULT_AIRCRAFT_DIR, math.radians(22.3))
-    assert t["radius_m"] == pytest.approx(11.0**2 / (G0 * math.tan(math.radians(22.3))), rel=0.02)
-    assert t["radius_m"] == pytest.approx(30.0, rel=0.02)
+def _banked_lift_radius(v, bank_rad, pitch_rad, alpha_rad, thrust_n, mass_kg=0.799):
+    """Radius of a level turn without a rudder: the lift banks by mu, sin(mu) = sin(phi) cos(theta), and
+    the inclined thrust carries T sin(alpha) of the weight, R = V^2 / (g tan mu) W / (W - T sin alpha)."""
+    mu = math.asin(math.sin(bank_rad) * math.cos(pitch_rad))
+    w = mass_kg * G0
+    return v * v / (G0 * math.tan(mu)) * w / (w - thrust_n * math.sin(alpha_rad))
+
+
+@pytest.mark.parametrize("model", ["wing15", "wing15_zagi"])
+def test_imav_circle_radius_clockwise(model):
+    # 11 m/s at 22.3 deg bank (V^2 / (g tan phi) = 30 m), flown for one revolution in JSBSim on the
+    # trimmed controls: the trim's own radius V / psi_dot within 0.5 %, the banked-lift geometry within
+    # 2 % (the side force of the sideslip aside), level.
+    t = fly_turn(model, DEFAULT_AIRCRAFT_DIR, math.radians(22.3))
+    assert t["radius_m"] == pytest.approx(t["trim_radius_m"], rel=0.005)
+    assert t["radius_m"] == pytest.approx(_banked_lift_radius(
+        t["mean_speed_mps"], math.radians(t["mean_bank_deg"]), math.radians(t["pitch_deg"]),
+        math.radians(t["alpha_deg"]), t["thrust_n"]), rel=0.02)
     assert t["mean_bank_deg"] == pytest.approx(22.3, abs=0.2)
     assert abs(t["height_change_m"]) < 0.5
 
 
-def test_turn_trim_radius_is_the_kinematic_one():
-    # The trim solves the turn rate; the radius V / psidot must match the measured bank's
-    # V^2 / (g tan phi) up to the side force of the (small) sideslip.
-    tt = trim_turn(JSBSimWing(WingParams(), WingInit(soc=0.5), seed=0), 11.0, math.radians(22.3))
-    assert tt.turn_radius_m == pytest.approx(30.08, rel=0.02)
+@pytest.mark.parametrize("model", ["wing15", "wing15_zagi"])
+def test_turn_trim_radius_is_the_banked_lift_one(model):
+    # The trim solves the turn rate; the radius V / psidot must match the banked-lift geometry up to the
+    # side force of the (small) sideslip.
+    tt = trim_turn(JSBSimWing(WingParams(model=model), WingInit(soc=0.5), seed=0), 11.0, math.radians(22.3))
+    assert tt.turn_radius_m == pytest.approx(
+        _banked_lift_radius(11.0, tt.bank_rad, tt.pitch_rad, tt.alpha_rad, tt.thrust_n), rel=0.02)
     assert abs(tt.beta_rad) < math.radians(1.0)
 
 

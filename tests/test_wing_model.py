@@ -1,5 +1,6 @@
 """The wing15 JSBSim model loads cleanly, refuses missing properties, and carries the
-mass properties of the component build-up in aircraft/README.md."""
+mass properties of the component build-up in aircraft/README.md (wing15 and wing15_zagi: the same
+parts, the pack placed for each one's CG)."""
 
 import math
 import shutil
@@ -22,14 +23,20 @@ def test_loads_without_warnings_or_console_output(capfd):
     assert math.isclose(s.airspeed_mps, 11.0, rel_tol=0.02)
 
 
-def test_mass_properties_match_build_up():
+# model: (3S1P pack x, CG x, inertia as aircraft/README.md states them)
+MODELS = {"wing15": (-0.0501, 0.2027, (0.0835, 0.0192, 0.1027)),
+          "wing15_zagi": (-0.1925, 0.176, (0.0835, 0.0325, 0.116))}
+
+
+@pytest.mark.parametrize("model", list(MODELS))
+def test_mass_properties_match_build_up(model):
     # Component build-up (README): 0.799 kg; the 3S2P variant carries three more cells.
-    w1 = JSBSimWing(WingParams(pack="3S1P"), WingInit(), seed=0)
-    w2 = JSBSimWing(WingParams(pack="3S2P"), WingInit(), seed=0)
+    w1 = JSBSimWing(WingParams(model=model, pack="3S1P"), WingInit(), seed=0)
+    w2 = JSBSimWing(WingParams(model=model, pack="3S2P"), WingInit(), seed=0)
     m1, m2 = w1.mass_properties(), w2.mass_properties()
     assert m1["mass_kg"] == pytest.approx(0.799, abs=1e-4)
     assert m2["mass_kg"] - m1["mass_kg"] == pytest.approx(3 * 0.0475, abs=1e-4)
-    assert (m1["ixx"], m1["iyy"], m1["izz"]) == pytest.approx((0.0835, 0.0325, 0.116), rel=1e-3)
+    assert (m1["ixx"], m1["iyy"], m1["izz"]) == pytest.approx(MODELS[model][2], rel=1e-3)
     assert m1["span_m"] == pytest.approx(1.5, rel=1e-6)
     assert m1["wing_area_m2"] == pytest.approx(0.33, rel=1e-6)
 
@@ -100,12 +107,14 @@ def _build_up(pack_x_m: float = -0.1925):
             (ws * (r[:, 0] ** 2 + r[:, 2] ** 2)).sum(), (ws * (r[:, 0] ** 2 + r[:, 1] ** 2)).sum())
 
 
-def test_inertia_is_the_component_build_up():
-    m, x_cg, ixx, iyy, izz = _build_up()
-    w = JSBSimWing(WingParams(), WingInit(), seed=0)
+@pytest.mark.parametrize("model", list(MODELS))
+def test_inertia_is_the_component_build_up(model):
+    pack_x, design_cg_x, _ = MODELS[model]
+    m, x_cg, ixx, iyy, izz = _build_up(pack_x)
+    w = JSBSimWing(WingParams(model=model), WingInit(), seed=0)
     mp = w.mass_properties()
     assert mp["mass_kg"] == pytest.approx(m, abs=1e-4)
-    assert x_cg == pytest.approx(0.176, abs=2e-3)  # the pack position balances it on the design CG
+    assert x_cg == pytest.approx(design_cg_x, abs=2e-3)  # the pack position balances it on the design CG
     assert (mp["ixx"], mp["iyy"], mp["izz"]) == pytest.approx((ixx, iyy, izz), rel=0.01)
 
 

@@ -50,7 +50,7 @@ def test_flying_the_trim_is_steady(cruise):
     w = JSBSimWing(WingParams(), wing_init(cruise, soc=0.5), seed=0)
     w.step(int(10.0 / w.dt_s))
     s = w.state()
-    # The spiral is divergent (about 10 s), so 10 s is long enough to show a bad trim.
+    # 10 s is long enough to show a bad trim (the spiral, doubling in 30 s, moves the bank 0.1 deg).
     assert abs(s.up_m - 100.0) < 0.1
     assert abs(s.airspeed_mps - 11.0) < 0.02
     assert abs(s.roll_rad - cruise.bank_rad) < math.radians(0.1)
@@ -95,16 +95,17 @@ def test_linear_model_predicts_spiral_divergence(wing, cruise):
     a = state_matrix(wing, cruise)
     x0 = np.zeros(8)
     x0[6] = math.radians(1.0)
-    pred = expm(a * 10.0) @ x0
+    # 30 s: the spiral doubles in 30 s (+0.023 /s), slower than the dutch roll's transient decays
+    pred = expm(a * 30.0) @ x0
     init = WingInit(airspeed_mps=11.0, alpha_rad=cruise.alpha_rad, beta_rad=cruise.beta_rad,
                     roll_rad=cruise.bank_rad + math.radians(1.0), elevator=cruise.elevator,
                     aileron=cruise.aileron, throttle=cruise.throttle, soc=0.5,
                     battery_current_a=cruise.battery_current_a)
     w = JSBSimWing(WingParams(), init, seed=0)
-    w.step(int(10.0 / w.dt_s))
+    w.step(int(30.0 / w.dt_s))
     dphi = w.state().roll_rad - cruise.bank_rad
     assert dphi == pytest.approx(pred[6], rel=0.05)
-    assert dphi > math.radians(1.5)  # it did diverge: the comparison is not between two zeros
+    assert dphi > math.radians(1.3)  # it did diverge (1 deg -> 1.46): the comparison is not between two zeros
 
 
 def test_flown_cruise_draws_the_trimmed_power(cruise):

@@ -17,7 +17,7 @@ trajectory:
   direction: cw
 guidance:
   ke: 1.0e-3
-  kd: 0.8
+  kd: 0.6
   max_bank_deg: 40.0
 formation:
   engage_s: 20.0

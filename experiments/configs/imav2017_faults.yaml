@@ -15,7 +15,7 @@ trajectory:
   direction: cw
 guidance:
   ke: 1.0e-3
-  kd: 0.8             # 1/s; 1.0 makes the 6-DOF wing oscillate in bank (its roll loop lags)
+  kd: 0.6             # 1/s; the 6-DOF wing (weak yaw stiffness, adverse yaw, no rudder): bank std 2.2 deg at 0.6, 2.7-3.9 at 0.7, 5.5 at 0.8
   max_bank_deg: 40.0
 formation:
   mode: distributed

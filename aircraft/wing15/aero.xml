@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!--
-  wing15_derived aerodynamics, WRITTEN BY aircraft/derive_wing15.py (AeroSandbox 4.2.10): do not edit,
+  wing15 aerodynamics, WRITTEN BY aircraft/derive_wing15.py (AeroSandbox 4.2.10): do not edit,
   re-run the script. Geometry and method: the script's docstring and aircraft/README.md.
   Moment reference = CG at x 0.2027 m aft of the root leading edge (vortex-lattice neutral
   point 0.2187 m minus a 7% static margin of the 0.2281 m MAC).

@@ -1,7 +1,8 @@
-# imav2017 on the second aircraft, aircraft/wing15_derived (the wing15 airframe with aerodynamics derived
-# from its geometry, aircraft/README.md) in the 6-DOF model, with the gains found for it (branch i10a):
-# roll loop 16 rad/s for its dutch roll, guidance kd 0.5, nose-up elevator authority 0.35.
-name: imav2017_derived
+# imav2017 on the wing the 6-DOF model flew before issue 10, aircraft/wing15_zagi: the wing15 airframe
+# on the Zagi's aerodynamics (Beard & McLain) with winglet terms added (aircraft/README.md), with the
+# gains it was flown with: roll loop 10 rad/s, guidance kd 0.8, the full nose-up elevon travel (it
+# trims at 12.4 deg). For comparing the study's findings across the two aerodynamic models.
+name: imav2017_zagi
 seed: 2017
 model: jsbsim
 duration_s: 150.0
@@ -14,7 +15,7 @@ trajectory:
   direction: cw       # the paper's E circulates clockwise (Paparazzi s = +1)
 guidance:
   ke: 1.0e-3          # 1/m^2 on phi = dx^2 + dy^2 - R^2 (Paparazzi's normalised ke = 1 is 1/R^2 = 1.1e-3)
-  kd: 0.5             # 1/s; the derived wing (weak yaw stiffness, adverse yaw, no rudder) oscillates in bank at 0.6, settles at 0.5
+  kd: 0.8             # 1/s; 1.0 makes this wing oscillate in bank (its roll loop lags), 0.8 flies both models alike
   max_bank_deg: 40.0  # small-wing roll setpoint limit (0.6-0.8 rad)
 formation:
   engage_s: 20.0      # the aircraft are on the circle by then
@@ -38,7 +39,7 @@ aircraft:
   - {id: 2, east_m: 45.0, north_m: -50.0, alt_m: 50.0, course_deg: 300.0, airspeed_mps: 11.0}
   - {id: 3, east_m: 15.0, north_m: 70.0, alt_m: 60.0, course_deg: 200.0, airspeed_mps: 11.0}
 jsbsim:
-  aircraft: wing15_derived
+  aircraft: wing15_zagi
 autopilot:
-  roll_wn: 16.0       # rad/s; at 10 the derived wing's 30 deg bank step overshot to 36 deg and settled in 2.6 s, at 16 in 1.6 s
-  max_elevator: 0.35  # 8.75 deg trailing edge up (cruise trim 2.2 deg, stall 6.1): the pitch loop cannot hold a deep stall
+  roll_wn: 10.0       # rad/s; at 7 its dutch roll (zeta 0.18, 3.1 rad/s) kept a 30 deg bank step 2-5 deg off for 2.4 s
+  max_elevator: 1.0   # the stop: it trims at 12.4 deg trailing edge up at 11 m/s and 25 deg at 7.8 m/s
