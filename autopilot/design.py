@@ -38,6 +38,10 @@ class PlantCoefficients:
     elevator_trim: float
     throttle_trim: float
     alpha_trim_rad: float
+    # the lateral set (v, p, r, phi) of the linear model and its aileron column, for the yaw damper;
+    # None: reduced coefficients only (no yaw damper can be designed)
+    lateral_a: tuple[tuple[float, ...], ...] | None = None
+    lateral_b: tuple[float, ...] | None = None
 
 
 @dataclass(frozen=True)
@@ -76,6 +80,17 @@ class DesignTargets:
     # 32 deg, full up elevon, classic loops, imav2017); capped, it cannot. wing15_zagi (12.4 deg at
     # cruise) needs the stop: 1.0.
     max_elevator: float = 0.35
+    # yaw damping through the ailerons (no rudder): aileron -= kr (r - washout(r)). The wing's dutch roll
+    # (zeta 0.15 open loop, 0.25 with the roll loop closed) is damped through the roll it couples to:
+    # kr is this fraction of the gain that maximises the closed-loop dutch-roll damping on the linear
+    # lateral model with the roll loop, the servo lag and the control tick (at the optimum, 1.1 here,
+    # zeta 0.45). Half: a gain margin of 2 to the optimum, which moves with the bank and the sideslip the
+    # wings-level model leaves out (flown: 0.55 brings the racetrack splay to 60-63 s, 1.0 leaves it at
+    # 116 s). 0 switches the damper off (wing15_zagi as it flew).
+    yaw_damper_fraction: float = 0.5
+    yaw_damper_washout_s: float = 0.5  # passes the dutch roll (3 rad/s), removes the steady turn's r
+    servo_lag_s: float = 0.03  # the elevon servos' first-order lag (aircraft/README.md)
+    control_period_s: float = 1.0 / 60.0  # one control tick of delay
 
 
 def design_gains(c: PlantCoefficients, t: DesignTargets = DesignTargets()) -> Gains:
@@ -103,6 +118,9 @@ def design_gains(c: PlantCoefficients, t: DesignTargets = DesignTargets()) -> Ga
     speed_ki = t.speed_wn**2 / c.a_v2
     # in a bank the lift must grow by 1/cos(phi): about alpha_trim more angle of attack per unit of (1/cos - 1)
     pitch_ff = c.alpha_trim_rad
+    roll_kr = 0.0
+    if t.yaw_damper_fraction > 0.0 and c.lateral_a is not None:
+        roll_kr = t.yaw_damper_fraction * yaw_damper_optimum(c, roll_kp, roll_kd, t)[0]
     return Gains(
         roll_kp=roll_kp, roll_ki=roll_ki, roll_kd=roll_kd,
         pitch_kp=pitch_kp, pitch_ki=pitch_ki, pitch_kd=pitch_kd,
@@ -110,7 +128,54 @@ def design_gains(c: PlantCoefficients, t: DesignTargets = DesignTargets()) -> Ga
         speed_kp=speed_kp, speed_ki=speed_ki,
         pitch_trim_rad=c.pitch_trim_rad, elevator_trim=c.elevator_trim, throttle_trim=c.throttle_trim,
         pitch_ff_per_rad_bank=pitch_ff, max_elevator=t.max_elevator,
+        roll_kr=roll_kr, yaw_washout_s=t.yaw_damper_washout_s,
     )
+
+
+def lateral_closed_loop(c: PlantCoefficients, roll_kp: float, roll_kd: float, kr: float,
+                        t: DesignTargets = DesignTargets()):
+    """Eigenvalues of the lateral linear model (v, p, r, phi) with the roll PD loop and the yaw damper
+    closed through the servo lag and a first-order Pade approximation of one control tick:
+    aileron command = -kp phi - kd p - kr (r - w), w' = (r - w) / washout."""
+    import numpy as np
+
+    a = np.array(c.lateral_a, dtype=float)
+    b = np.array(c.lateral_b, dtype=float)
+    V, P, R, PHI, W, S, D = range(7)  # plant, washout, servo position, delay state
+    m = np.zeros((7, 7))
+    m[:4, :4] = a
+    m[:4, S] = b
+    m[W, R], m[W, W] = 1.0 / t.yaw_damper_washout_s, -1.0 / t.yaw_damper_washout_s
+    cmd = np.zeros(7)
+    cmd[PHI], cmd[P], cmd[R], cmd[W] = -roll_kp, -roll_kd, -kr, kr
+    two_t = 2.0 / t.control_period_s  # delayed command y = 2 d - cmd, d' = (2/T)(cmd - d)
+    m[D] += two_t * cmd
+    m[D, D] -= two_t
+    y = -cmd
+    y[D] += 2.0
+    m[S] += y / t.servo_lag_s
+    m[S, S] -= 1.0 / t.servo_lag_s
+    return np.linalg.eigvals(m)
+
+
+def dutch_roll_damping(eigenvalues) -> float:
+    """Damping ratio of the least damped oscillatory pair below 8 rad/s (the dutch roll's)."""
+    z = [-e.real / abs(e) for e in eigenvalues if e.imag > 1e-6 and abs(e) < 8.0]
+    return min(z) if z else 1.0
+
+
+def yaw_damper_optimum(c: PlantCoefficients, roll_kp: float, roll_kd: float,
+                       t: DesignTargets = DesignTargets()) -> tuple[float, float, float]:
+    """(kr, zeta) at the yaw-damper gain that maximises the closed-loop dutch-roll damping (0-3 in steps of
+    0.01), and zeta without the damper."""
+    best = (0.0, dutch_roll_damping(lateral_closed_loop(c, roll_kp, roll_kd, 0.0, t)))
+    zeta0 = best[1]
+    for i in range(1, 301):
+        kr = 0.01 * i
+        z = dutch_roll_damping(lateral_closed_loop(c, roll_kp, roll_kd, kr, t))
+        if z > best[1]:
+            best = (kr, z)
+    return best[0], best[1], zeta0
 
 
 def closed_loop_poles(c: PlantCoefficients, g: Gains) -> dict[str, tuple[complex, complex]]:
@@ -142,6 +207,7 @@ def coefficients_from_linear_model(A, B, airspeed_mps: float, pitch_trim_rad: fl
     """Read the low-order coefficients off A, B (x = u, v, w, p, q, r, phi, theta; u = e, a, t)."""
     U, W, P, Q = 0, 2, 3, 4
     E, AIL, T = 0, 1, 2
+    lat = (1, 3, 5, 6)  # v, p, r, phi
     return PlantCoefficients(
         airspeed_mps=airspeed_mps,
         a_phi1=-A[P, P], a_phi2=B[P, AIL],
@@ -149,13 +215,16 @@ def coefficients_from_linear_model(A, B, airspeed_mps: float, pitch_trim_rad: fl
         a_v1=-A[U, U], a_v2=B[U, T],
         pitch_trim_rad=pitch_trim_rad, elevator_trim=elevator_trim, throttle_trim=throttle_trim,
         alpha_trim_rad=alpha_trim_rad,
+        lateral_a=tuple(tuple(float(A[i, j]) for j in lat) for i in lat),
+        lateral_b=tuple(float(B[i, AIL]) for i in lat),
     )
 
 
 def closed_loop_bank_step(A, B, g: Gains, bank_rad: float, dt_s: float, steps: int, substeps: int = 2,
-                          servo_lag_s: float = 0.03, servo_rate: float = 16.0):
+                          servo_lag_s: float = 0.03, servo_rate: float = 16.0, states: bool = False):
     """Bank (rad) at the end of each control tick after a bank step, from the full linear model with the
-    designed roll and pitch loops closed (throttle held): the independent truth for the 6-DOF roll lag.
+    designed roll and pitch loops closed (throttle held), the yaw damper with them: the independent truth
+    for the 6-DOF roll lag.
 
     x = u, v, w, p, q, r, phi, theta (A, B as ``fdm.linmodel``; inputs elevator, aileron, throttle,
     normalised). The loops run as the autopilot's do: once a tick on the state at its start, with its
@@ -164,14 +233,15 @@ def closed_loop_bank_step(A, B, g: Gains, bank_rad: float, dt_s: float, steps: i
     first-order lag ``servo_lag_s`` then a rate limit (``servo_rate``, travel per second: 400 deg/s over
     25 deg), stepped at the FDM rate (``substeps`` a tick), the airframe exact for a held deflection.
     Unlike 2 zeta / wn of the reduced roll loop this keeps the sideslip (adverse yaw, dutch roll,
-    dihedral effect), the tick's delay and the saturation of a large step.
+    dihedral effect), the tick's delay and the saturation of a large step. ``states``: the whole state at
+    the end of each tick (steps x 8) instead of the bank.
     """
     import numpy as np
     from scipy.linalg import expm
 
-    from autopilot.loops import PIDRate, mix_elevons
+    from autopilot.loops import PIDRate, Washout, mix_elevons
 
-    P, Q, PHI, THETA = 3, 4, 6, 7
+    P, Q, R, PHI, THETA = 3, 4, 5, 6, 7
     n = A.shape[0]
     h = dt_s / substeps
     M = np.zeros((n + 2, n + 2))
@@ -181,12 +251,14 @@ def closed_loop_bank_step(A, B, g: Gains, bank_rad: float, dt_s: float, steps: i
     Ad, Bd = E[:n, :n], E[:n, n:]
     roll = PIDRate(g.roll_kp, g.roll_ki, g.roll_kd, -1.0, 1.0)
     pitch = PIDRate(g.pitch_kp, g.pitch_ki, g.pitch_kd, -1.0, 1.0)
+    washout = Washout(g.yaw_washout_s)
     x = np.zeros(n)
     servo = np.array([0.0, 0.0])  # left, right elevon deviations from trim (normalised)
     a_lag = 1.0 - np.exp(-h / servo_lag_s)
     out = []
     for _ in range(steps):
-        aileron = roll.update(bank_rad - x[PHI], x[P], dt_s)
+        yaw_ff = -g.roll_kr * washout.update(x[R], dt_s) if g.roll_kr else 0.0
+        aileron = roll.update(bank_rad - x[PHI], x[P], dt_s, yaw_ff)
         room = 1.0 - abs(aileron)
         pitch.pi.lo, pitch.pi.hi = -room - g.elevator_trim, min(room, g.max_elevator) - g.elevator_trim
         elevator = pitch.update(-x[THETA], x[Q], dt_s)  # about its trim; theta_dot = q at phi 0
@@ -197,5 +269,5 @@ def closed_loop_bank_step(A, B, g: Gains, bank_rad: float, dt_s: float, steps: i
             servo = servo + step
             de, da = (servo[0] + servo[1]) / 2.0, (servo[1] - servo[0]) / 2.0
             x = Ad @ x + Bd @ np.array([de, da])
-        out.append(x[PHI])
+        out.append(x.copy() if states else x[PHI])
     return np.array(out)

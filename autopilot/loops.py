@@ -56,6 +56,21 @@ class PIDRate:
         return self.pi.update(error, dt, feed_forward - self.kd * rate)
 
 
+class Washout:
+    """First-order high-pass: x - lowpass(x), the low-pass x_f += dt / (tau + dt) (x - x_f), starting on x."""
+
+    __slots__ = ("tau", "xf")
+
+    def __init__(self, tau_s: float) -> None:
+        self.tau, self.xf = tau_s, None
+
+    def update(self, x: float, dt: float) -> float:
+        if self.xf is None:
+            self.xf = x
+        self.xf += dt / (self.tau + dt) * (x - self.xf)
+        return x - self.xf
+
+
 @dataclass(frozen=True)
 class Gains:
     """Gains of every loop, from autopilot.design (units: SI, radians, normalised surfaces)."""
@@ -80,6 +95,8 @@ class Gains:
     max_elevator: float = 1.0
     alt_kd: float = 0.0  # rad pitch per m/s of sensed climb rate (the classic altitude loop's damping)
     tecs_balance_kp: float = 1.0  # TECS pitch per unit energy-balance error (the same damping: kd V)
+    roll_kr: float = 0.0  # aileron per rad/s of washed-out yaw rate (yaw damping through the roll)
+    yaw_washout_s: float = 0.5
 
 
 def mix_elevons(elevator: float, aileron: float) -> tuple[float, float]:
@@ -97,7 +114,8 @@ def mix_elevons(elevator: float, aileron: float) -> tuple[float, float]:
 class Autopilot:
     """Bank, altitude and airspeed setpoints -> elevator, aileron, throttle (one aircraft).
 
-    roll:     aileron = PID(phi_sp - phi) with roll-rate damping
+    roll:     aileron = PID(phi_sp - phi) with roll-rate damping, - kr washout(r): the dutch roll damped
+              through the roll it couples to (no rudder)
     pitch:    elevator = trim + PID(theta_sp - theta) with Euler pitch-rate damping
     altitude: theta_sp = theta_trim + ff (1/cos(phi) - 1) + PI(h_sp - h) - kd h_dot, clamped
     airspeed: throttle = trim + PI(V_sp - V)
@@ -109,6 +127,7 @@ class Autopilot:
         self.max_bank_rad = max_bank_rad
         self.tecs = tecs
         self.roll = PIDRate(g.roll_kp, g.roll_ki, g.roll_kd, -1.0, 1.0)
+        self.yaw_washout = Washout(g.yaw_washout_s)
         self.pitch = PIDRate(g.pitch_kp, g.pitch_ki, g.pitch_kd, -1.0, 1.0)
         self.alt = PIDRate(g.alt_kp, g.alt_ki, g.alt_kd, g.min_pitch_rad - g.pitch_trim_rad,
                            g.max_pitch_rad - g.pitch_trim_rad)
@@ -120,7 +139,8 @@ class Autopilot:
                ) -> tuple[float, float, float]:
         g = self.g
         bank_sp = clamp(bank_sp, -self.max_bank_rad, self.max_bank_rad)
-        aileron = self.roll.update(bank_sp - phi, p, dt)
+        yaw_ff = -g.roll_kr * self.yaw_washout.update(r, dt) if g.roll_kr else 0.0
+        aileron = self.roll.update(bank_sp - phi, p, dt, yaw_ff)
         # the elevator travel the aileron leaves (mix_elevons gives roll priority) is the pitch loop's
         # range, so that its integral stops when the mix, not its own clamp, takes the elevator away
         room = 1.0 - abs(aileron)

@@ -179,7 +179,7 @@ class SixDofVehicles:
         self.air = build_air(cfg)  # the shared field; JSBSim's own turbulence is off with it
         turb = None if t is None or self.air is not None else Turbulence(t.windspeed_20ft_mps, t.severity_index, t.form)
         max_bank = math.radians(cfg.guidance.max_bank_deg)
-        targets = DesignTargets(**cfg.autopilot.design_targets())
+        targets = DesignTargets(**cfg.autopilot.design_targets(), control_period_s=1.0 / j.control_rate_hz)
         self.wings, self.autopilots, self.noise, self.bias, self.gains = [], [], [], [], []  # gains: for inspection
         s = cfg.sensors
         self._sd = (math.radians(s.attitude_noise_deg), math.radians(s.attitude_noise_deg),

@@ -224,3 +224,46 @@ def test_jsbsim_turbulence_seeds_are_shared_only_when_asked(correlation):
                         "turbulence": {"severity": "light", "source": "jsbsim", "correlation": correlation}})
     seeds = {w.seed for w in v.wings}
     assert len(seeds) == (1 if correlation == "identical" else 3)
+
+
+def _log_decrement_zeta(x, skip=20):
+    """Damping ratio from successive peaks of |x - x_end| one period apart (half-period peaks)."""
+    d = x - x[-1]
+    a = np.abs(d)
+    peaks = [a[i] for i in range(skip, len(a) - 1) if a[i] > a[i - 1] and a[i] >= a[i + 1] and a[i] > 1e-5]
+    dl = math.log(peaks[0] / peaks[2])
+    return dl / math.sqrt(4 * math.pi**2 + dl**2)
+
+
+@pytest.mark.slow
+def test_yaw_damper_damps_the_dutch_roll_as_its_linear_design_says():
+    """The yaw damper (aileron -= kr washout(r)) is half the gain of best dutch-roll damping on the lateral
+    model with the roll loop, servo lag and tick (autopilot.design.lateral_closed_loop). Truth: the
+    sideslip after a 10 deg bank step, flown on the full 8-state linear model with the loops as the
+    autopilot runs them (closed_loop_bank_step: discrete ticks, servo lag and rate limit, mixer); its
+    logarithmic decrement gives the damping the design predicts (20 %), with and without the damper."""
+    from dataclasses import replace
+
+    from autopilot.design import (closed_loop_bank_step, coefficients_from_linear_model, dutch_roll_damping,
+                                  lateral_closed_loop, yaw_damper_optimum)
+    from fdm.jsbsim_wing import JSBSimWing, WingInit, WingParams
+    from fdm.linmodel import control_matrix, state_matrix
+    from fdm.trim import trim_level
+
+    t = DesignTargets()
+    wing = JSBSimWing(WingParams(), WingInit(), seed=1)
+    tp = trim_level(wing, 11.0)
+    A, B = state_matrix(wing, tp), control_matrix(wing, tp)
+    c = coefficients_from_linear_model(A, B, 11.0, tp.pitch_rad, tp.elevator, tp.throttle, tp.alpha_rad)
+    g = design_gains(c, t)
+    kr_opt, z_opt, z0 = yaw_damper_optimum(c, g.roll_kp, g.roll_kd, t)
+    assert 0.0 < kr_opt < 3.0 and z_opt > 1.5 * z0  # an interior optimum, and it is worth having
+    assert g.roll_kr == pytest.approx(t.yaw_damper_fraction * kr_opt)
+    zetas = {}
+    for kr in (0.0, g.roll_kr):
+        x = closed_loop_bank_step(A, B, replace(g, roll_kr=kr), math.radians(10.0), 1 / 60, 600, states=True)
+        flown = _log_decrement_zeta(x[:, 1])  # v: the sideslip
+        designed = dutch_roll_damping(lateral_closed_loop(c, g.roll_kp, g.roll_kd, kr, t))
+        assert flown == pytest.approx(designed, rel=0.2)
+        zetas[kr] = flown
+    assert zetas[g.roll_kr] > 1.4 * zetas[0.0]

@@ -63,18 +63,15 @@ def test_curve_scenarios_converge_spaced_by_arc_length_kinematic(name, offsets):
 
 
 # wing15_zagi with the gains it flew with (configs/imav2017_zagi.yaml)
-ZAGI = ["jsbsim.aircraft=wing15_zagi", "autopilot.roll_wn=10", "autopilot.max_elevator=1", "guidance.kd=0.8"]
-# The default wing misses the 90 s bar on the racetrack: 95-112 s rendezvous and 109-128 s splay over seeds
-# 2017, 1, 2 (roll_wn 12-16, kd 0.4-0.8, a bank slew limit: none brings the splay under 90 s). Each of the
-# four curvature steps a lap is a bank step, and each bank step throws the rudderless wing into ~20 deg of
-# sideslip (adverse yaw Cn_p -0.068 against Cn_beta 0.012) and a dutch roll damped at zeta 0.15: the
-# steady edge error ripples at 0.05-0.06 rad (std 0.02; kinematic 0.005-0.011), on the tolerance itself.
-# Strict: the day it passes, this marker must go.
-RACETRACK_DEFAULT_WING = pytest.mark.xfail(strict=True, reason="default wing: phase ripple at the 0.05 rad "
-                                           "tolerance from its dutch roll at each curvature step (docs/curves.md)")
+ZAGI = ["jsbsim.aircraft=wing15_zagi", "autopilot.roll_wn=10", "autopilot.max_elevator=1", "guidance.kd=0.8",
+        "autopilot.yaw_damper_fraction=0"]
+# Before the yaw damper (autopilot.yaw_damper_fraction 0) the default wing missed the 90 s bar on the
+# racetrack: 95-112 s rendezvous, 109-128 s splay over seeds 2017, 1, 2: each of the four curvature steps a
+# lap threw the rudderless wing into its lightly damped dutch roll and the edge error rippled at the
+# tolerance. With it: 75-80 s and 56-61 s. wing15_zagi, as it flew (no damper), is held to the same bar.
 SIXDOF_CASES = [
     pytest.param("imav2017_ellipse", [], id="ellipse"),
-    pytest.param("imav2017_racetrack", [], id="racetrack", marks=RACETRACK_DEFAULT_WING),
+    pytest.param("imav2017_racetrack", [], id="racetrack"),
     pytest.param("imav2017_racetrack", ZAGI, id="racetrack-wing15_zagi"),
 ]
 

@@ -1,7 +1,7 @@
 # imav2017 on the wing the 6-DOF model flew before issue 10, aircraft/wing15_zagi: the wing15 airframe
 # on the Zagi's aerodynamics (Beard & McLain) with winglet terms added (aircraft/README.md), with the
 # gains it was flown with: roll loop 10 rad/s, guidance kd 0.8, the full nose-up elevon travel (it
-# trims at 12.4 deg). For comparing the study's findings across the two aerodynamic models.
+# trims at 12.4 deg), no yaw damper. For comparing the study's findings across the two aerodynamic models.
 name: imav2017_zagi
 seed: 2017
 model: jsbsim
@@ -43,3 +43,4 @@ jsbsim:
 autopilot:
   roll_wn: 10.0       # rad/s; at 7 its dutch roll (zeta 0.18, 3.1 rad/s) kept a 30 deg bank step 2-5 deg off for 2.4 s
   max_elevator: 1.0   # the stop: it trims at 12.4 deg trailing edge up at 11 m/s and 25 deg at 7.8 m/s
+  yaw_damper_fraction: 0.0  # it flew without
