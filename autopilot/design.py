@@ -83,11 +83,12 @@ class DesignTargets:
     # yaw damping through the ailerons (no rudder): aileron -= kr (r - washout(r)). The wing's dutch roll
     # (zeta 0.15 open loop, 0.25 with the roll loop closed) is damped through the roll it couples to:
     # kr is this fraction of the gain that maximises the closed-loop dutch-roll damping on the linear
-    # lateral model with the roll loop, the servo lag and the control tick (at the optimum, 1.1 here,
-    # zeta 0.45). Half: a gain margin of 2 to the optimum, which moves with the bank and the sideslip the
-    # wings-level model leaves out (flown: 0.55 brings the racetrack splay to 60-63 s, 1.0 leaves it at
-    # 116 s). 0 switches the damper off (wing15_zagi as it flew).
-    yaw_damper_fraction: float = 0.5
+    # lateral model with the roll loop, the servo lag and the control tick (at the optimum, 1.09 here,
+    # zeta 0.45); 0.5 is a gain margin of 2 to an optimum that moves with the bank and the sideslip the
+    # wings-level model leaves out (flown at 1.0 the racetrack splay took 116 s). Off (0) by default: it
+    # costs the 30 deg bank step its settling (2.47 s to 2 deg against 1.52 s, the 2 s above), and only
+    # the racetrack's curvature steps need it (configs/imav2017_racetrack.yaml: 0.5).
+    yaw_damper_fraction: float = 0.0
     yaw_damper_washout_s: float = 0.5  # passes the dutch roll (3 rad/s), removes the steady turn's r
     servo_lag_s: float = 0.03  # the elevon servos' first-order lag (aircraft/README.md)
     control_period_s: float = 1.0 / 60.0  # one control tick of delay

@@ -320,8 +320,9 @@ class AutopilotConfig(_Strict):
     # lift-limited stall; wing15_zagi (configs/imav2017_zagi.yaml) trims at 12.4 deg and needs 1.0
     max_elevator: Annotated[float, Field(gt=0.0, le=1.0)] = 0.35
     # yaw damping through the ailerons: this fraction of the gain that maximises the closed-loop dutch-roll
-    # damping on the linear model (0: off; wing15_zagi flew without); the washout's time constant
-    yaw_damper_fraction: Annotated[float, Field(ge=0.0, le=1.0)] = 0.5
+    # damping on the linear model (0: off, the default; configs/imav2017_racetrack.yaml flies 0.5); the
+    # washout's time constant
+    yaw_damper_fraction: Annotated[float, Field(ge=0.0, le=1.0)] = 0.0
     yaw_damper_washout_s: PosFloat = 0.5
     # classic: altitude -> pitch and airspeed -> throttle; tecs: total-energy control of both
     vertical: Literal["classic", "tecs"] = "tecs"

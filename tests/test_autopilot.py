@@ -250,7 +250,7 @@ def test_yaw_damper_damps_the_dutch_roll_as_its_linear_design_says():
     from fdm.linmodel import control_matrix, state_matrix
     from fdm.trim import trim_level
 
-    t = DesignTargets()
+    t = DesignTargets(yaw_damper_fraction=0.5)  # as configs/imav2017_racetrack.yaml flies it
     wing = JSBSimWing(WingParams(), WingInit(), seed=1)
     tp = trim_level(wing, 11.0)
     A, B = state_matrix(wing, tp), control_matrix(wing, tp)

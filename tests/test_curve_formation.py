@@ -65,10 +65,11 @@ def test_curve_scenarios_converge_spaced_by_arc_length_kinematic(name, offsets):
 # wing15_zagi with the gains it flew with (configs/imav2017_zagi.yaml)
 ZAGI = ["jsbsim.aircraft=wing15_zagi", "autopilot.roll_wn=10", "autopilot.max_elevator=1", "guidance.kd=0.8",
         "autopilot.yaw_damper_fraction=0"]
-# Before the yaw damper (autopilot.yaw_damper_fraction 0) the default wing missed the 90 s bar on the
-# racetrack: 95-112 s rendezvous, 109-128 s splay over seeds 2017, 1, 2: each of the four curvature steps a
-# lap threw the rudderless wing into its lightly damped dutch roll and the edge error rippled at the
-# tolerance. With it: 75-80 s and 56-61 s. wing15_zagi, as it flew (no damper), is held to the same bar.
+# The racetrack config flies the yaw damper (autopilot.yaw_damper_fraction 0.5): without it the default
+# wing missed the 90 s bar, 95-112 s rendezvous and 109-128 s splay over seeds 2017, 1, 2 (each of the four
+# curvature steps a lap threw the rudderless wing into its lightly damped dutch roll, and the edge error
+# rippled at the tolerance); with it 73.5-79.7 s and 56.2-62.2 s over seeds 2017, 1, 2, 3. wing15_zagi, as
+# it flew (no damper), is held to the same bar.
 SIXDOF_CASES = [
     pytest.param("imav2017_ellipse", [], id="ellipse"),
     pytest.param("imav2017_racetrack", [], id="racetrack"),

@@ -43,6 +43,10 @@ area:
   radius_m: 100.0
 kinematic:
   roll_tau_s: 0.0
+autopilot:            # 6-DOF only
+  # the four curvature steps a lap are bank steps that throw the rudderless wing into its lightly damped
+  # dutch roll; damped through the ailerons, the 6-DOF splay converges in 56-62 s (109-128 s without)
+  yaw_damper_fraction: 0.5
 aircraft:
   - {id: 1, east_m: -60.0, north_m: 35.0, alt_m: 40.0, course_deg: 120.0, airspeed_mps: 11.0}
   - {id: 2, east_m: 45.0, north_m: -50.0, alt_m: 50.0, course_deg: 300.0, airspeed_mps: 11.0}
