@@ -90,7 +90,8 @@ def test_compare_rejects_a_bad_roll_lag(tmp_path, capsys):
 # Without wind (tests/test_autopilot.py) the 6-DOF wing must converge within 25 % of the kinematic
 # baseline at the 0.05 rad tolerance and follow its phase-error history within 0.1 rad max, 0.03 rad RMS.
 # In a steady wind those checks are loosened where the physics, not the model, makes them fragile;
-# measured here (imav2017, 150 s, wind from the west, seed 2017, roll lag fitted in still air: 0.176 s):
+# measured here on the previous release's Zagi-based wing (imav2017, 150 s, wind from the west, seed 2017,
+# roll lag fitted in still air: 0.176 s):
 #
 #                                    3 m/s: kin / 6-DOF     5 m/s: kin / 6-DOF   (TECS; classic loops in brackets)
 #   steady phase-error band (rad)        0.046 / 0.047 (0.059)   0.082 / 0.078 (0.094)
@@ -99,6 +100,12 @@ def test_compare_rejects_a_bad_roll_lag(tmp_path, capsys):
 #   steady radius-error band (m)         2.28 / 2.35 (2.27)      3.56 / 3.45 (3.75)
 #   gap after engage, max / RMS (rad)    0.46 / 0.094 (0.098)    0.061 / 0.014 (0.015)
 #   gap in the steady state (rad)        0.010 / 0.003 (0.008)   0.018 / 0.007 (0.008)
+#
+# and on this release's derived wing (kd 0.6, the sender-rate prediction, roll lag 0.127 s), TECS, seed 2017:
+#   3 m/s: to 0.1 rad 21.6 / 21.8 s, bands 0.034 / 0.034 rad and 2.03 / 2.17 m, history RMS 0.012,
+#          steady gap 0.013 / RMS 0.006;
+#   5 m/s: to 0.1 rad 22.0 / 14.7 s (seeds 1-3: ratios 0.89-0.92), bands 0.032 / 0.028 rad and
+#          3.45 / 3.40 m, history RMS 0.039, steady gap 0.012 / RMS 0.004.
 #
 # - Convergence is judged at 0.1 rad, twice the nominal tolerance: in wind the ground speed, and so the
 #   phase rate, changes around the circle, and the consensus leaves a steady oscillation of 0.05-0.09
