@@ -51,7 +51,7 @@ class DesignTargets:
     # bank 0 -> 30 deg must settle to 2 deg within 2 s. The wing's adverse yaw (Cn_p -0.07 against
     # Cn_beta 0.012 at cruise) throws 20 deg of sideslip in that step, and its dutch roll (zeta 0.15,
     # 3.2 rad/s, no rudder) rolls it back through Cl_beta -0.08: at 10 rad/s the bank overshot to
-    # 36 deg and settled in 2.6 s, at 14 in 2.05 s, at 16 in 1.6 s (measured, see tests). The fitted
+    # 36 deg and settled in 2.7 s, at 12 in 2.3 s, at 14 in 1.95 s, at 16 in 1.5 s (measured). The fitted
     # first-order roll lag stays near 0.13 s whatever the gain (the sideslip's share).
     roll_wn: float = 16.0
     roll_zeta: float = 0.8

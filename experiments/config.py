@@ -96,7 +96,7 @@ class TrajectoryConfig(_Strict):
 
 class GuidanceConfig(_Strict):
     ke: PosFloat = 1.0e-3  # 1/m^2, on phi = dx^2 + dy^2 - R^2
-    kd: PosFloat = 0.6  # 1/s (0.7-0.8 set the 6-DOF wing oscillating in bank: measured, configs/imav2017.yaml)
+    kd: PosFloat = 0.6  # 1/s (above it the 6-DOF wing's bank swings more and the classic loops slow: configs/imav2017.yaml)
     max_bank_deg: Annotated[float, Field(gt=0.0, lt=85.0)] = 40.0
     rate_hz: PosFloat = 20.0  # GVF task rate (Paparazzi runs it in navigation, 16-20 Hz)
 

@@ -15,7 +15,7 @@ trajectory:
   direction: cw
 guidance:
   ke: 1.0e-3
-  kd: 0.6             # 1/s; the 6-DOF wing (weak yaw stiffness, adverse yaw, no rudder): bank std 2.2 deg at 0.6, 2.7-3.9 at 0.7, 5.5 at 0.8
+  kd: 0.6             # 1/s; 6-DOF imav2017 bank std 2.2 deg at 0.6, 2.7 at 0.7, 3.4 at 0.8; classic loops 36.7 s at 0.7, 59.4 s at 0.8
   max_bank_deg: 40.0
 formation:
   mode: distributed
