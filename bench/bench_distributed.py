@@ -13,8 +13,8 @@ import math
 
 import numpy as np
 
-from experiments.config import parse_config
-from experiments.runner import simulate
+from experiments.simulation.config import parse_config
+from experiments.simulation.runner import simulate
 
 
 def tree_fleet(n: int, duration_s: float, mode: str) -> dict:

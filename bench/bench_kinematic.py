@@ -19,8 +19,8 @@ import time
 
 import numpy as np
 
-from experiments.config import parse_config
-from experiments.runner import simulate
+from experiments.simulation.config import parse_config
+from experiments.simulation.runner import simulate
 
 
 def fleet_config(n: int, duration_s: float, log_dt_s: float = 0.1, navigation: str = "gps") -> dict:

@@ -22,9 +22,9 @@ sys.path.insert(0, str(HERE))
 
 from make_fleet import fleet_config, fleet_yaml  # noqa: E402
 
-from experiments.config import load_config  # noqa: E402
-from experiments.run import run_experiment  # noqa: E402
-from experiments.runner import check_run_size  # noqa: E402
+from experiments.simulation.config import load_config  # noqa: E402
+from experiments.apps.run import run_experiment  # noqa: E402
+from experiments.simulation.runner import check_run_size  # noqa: E402
 
 TARGET_S = 30.0
 
@@ -43,7 +43,7 @@ def main() -> None:
     print(f"{args.n} aircraft ({args.mode}, binary tree), {args.duration:g} s; config {path.stat().st_size / 1e6:.1f} MB")
 
     t0 = time.perf_counter()
-    r = subprocess.run([sys.executable, "-m", "experiments.cli", "run", str(path), "--out", str(work / "cli"), "--quiet"],
+    r = subprocess.run([sys.executable, "-m", "experiments.apps.cli", "run", str(path), "--out", str(work / "cli"), "--quiet"],
                        capture_output=True, text=True)
     e2e = time.perf_counter() - t0
     if r.returncode != 0:

@@ -18,9 +18,9 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from experiments.config import load_config
-from experiments.runner import simulate
-from experiments.vehicles import SixDofVehicles
+from experiments.simulation.config import load_config
+from experiments.simulation.runner import simulate
+from experiments.simulation.vehicles import SixDofVehicles
 
 CONFIG = Path(__file__).resolve().parents[1] / "experiments" / "configs" / "imav2017.yaml"
 

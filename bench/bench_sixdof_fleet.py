@@ -26,8 +26,8 @@ sys.path.insert(0, str(HERE))
 from bench_sixdof import bare_fleet_us  # noqa: E402
 from make_fleet import fleet_config  # noqa: E402
 
-from experiments.config import parse_config  # noqa: E402
-from experiments.runner import simulate  # noqa: E402
+from experiments.simulation.config import parse_config  # noqa: E402
+from experiments.simulation.runner import simulate  # noqa: E402
 
 TARGET_X = 5.0
 

@@ -22,7 +22,7 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 def main() -> None:
-    from experiments.sweep import load_sweep, run_sweep
+    from experiments.apps.sweep import load_sweep, run_sweep
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=8)

@@ -20,8 +20,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from experiments.config import load_config  # noqa: E402
-from experiments.runner import simulate  # noqa: E402
+from experiments.simulation.config import load_config  # noqa: E402
+from experiments.simulation.runner import simulate  # noqa: E402
 from fdm.turbulence import FleetAir, milspec_low_altitude  # noqa: E402
 
 CONFIG = Path(__file__).resolve().parents[1] / "experiments" / "configs" / "turbulence_light.yaml"

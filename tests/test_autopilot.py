@@ -72,8 +72,8 @@ def test_elevon_mixing_keeps_roll_authority():
 # --- closed loop on the JSBSim wing ----------------------------------------------------------
 
 def _vehicles(vertical="tecs", **changes):
-    from experiments.config import parse_config
-    from experiments.vehicles import SixDofVehicles
+    from experiments.simulation.config import parse_config
+    from experiments.simulation.vehicles import SixDofVehicles
 
     d = yaml.safe_load((CONFIGS / "imav2017.yaml").read_text())
     d["model"] = "jsbsim"
@@ -128,8 +128,8 @@ def test_airspeed_step_11_to_13(vertical):
 
 @pytest.mark.slow
 def test_circle_tracking_in_6dof_without_wind():
-    from experiments.runner import simulate
-    from experiments.config import parse_config
+    from experiments.simulation.runner import simulate
+    from experiments.simulation.config import parse_config
 
     d = yaml.safe_load((CONFIGS / "imav2017.yaml").read_text())
     d.update(model="jsbsim", duration_s=90.0)
@@ -146,7 +146,7 @@ def test_circle_tracking_in_6dof_without_wind():
 def test_imav2017_in_6dof_holds_altitude_and_airspeed_and_converges(tmp_path, vertical):
     import json
 
-    from experiments.cli import main
+    from experiments.apps.cli import main
 
     out = tmp_path / "run"
     assert main(["run", str(CONFIGS / "imav2017.yaml"), "--set", "model=jsbsim", "--set", f"autopilot.vertical={vertical}",
@@ -165,7 +165,7 @@ def test_imav2017_in_6dof_holds_altitude_and_airspeed_and_converges(tmp_path, ve
 def test_autopilot_config_defaults_are_the_design_defaults():
     from dataclasses import fields
 
-    from experiments.config import AutopilotConfig
+    from experiments.simulation.config import AutopilotConfig
 
     cfg = AutopilotConfig()
     t = DesignTargets()
@@ -179,8 +179,8 @@ def test_roll_lag_of_the_zagi_wing_is_its_designed_bandwidth():
     """On wing15_zagi (stiff in yaw, Cn_beta 0.026) the fitted first-order lag is close to 2 zeta / wn
     of the designed roll loop (0.16 s at 10 rad/s). The default wing's sideslip makes that no truth:
     its lag is held to the closed-loop linear model (tests/test_wing_aero.py)."""
-    from experiments.config import load_config
-    from experiments.matching import fit_roll_lag
+    from experiments.simulation.config import load_config
+    from experiments.apps.matching import fit_roll_lag
 
     cfg = load_config(CONFIGS / "imav2017_zagi.yaml")
     tau = fit_roll_lag(cfg)
@@ -198,10 +198,10 @@ def test_roll_lag_of_the_zagi_wing_is_its_designed_bandwidth():
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["imav2017", "imav2017_spread"])
 def test_6dof_matches_the_kinematic_baseline_with_matched_roll_lag(name):
-    from experiments.config import load_config
-    from experiments.matching import fit_roll_lag
-    from experiments.metrics import summarize
-    from experiments.runner import simulate
+    from experiments.simulation.config import load_config
+    from experiments.apps.matching import fit_roll_lag
+    from experiments.analysis.metrics import summarize
+    from experiments.simulation.runner import simulate
 
     cfg = load_config(CONFIGS / f"{name}.yaml")
     tau = fit_roll_lag(cfg)

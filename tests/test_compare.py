@@ -8,11 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from experiments.cli import main
-from experiments.compare import history_difference, study_metrics
-from experiments.config import load_config
-from experiments.metrics import convergence_time
-from experiments.runner import simulate
+from experiments.apps.cli import main
+from experiments.apps.compare import history_difference, study_metrics
+from experiments.simulation.config import load_config
+from experiments.analysis.metrics import convergence_time
+from experiments.simulation.runner import simulate
 
 from .conftest import CONFIGS
 
@@ -125,7 +125,7 @@ WIND_TOLERANCES = {"conv_tol_rad": 0.1, "conv_rel": 0.25, "gap_rms_rad": 0.15, "
 
 
 def _both_models(cfg):
-    from experiments.compare import matched_roll_lag, model_configs
+    from experiments.apps.compare import matched_roll_lag, model_configs
 
     cfgs = model_configs(cfg, matched_roll_lag(cfg))
     return simulate(cfgs["kinematic"]).dataset, simulate(cfgs["jsbsim"]).dataset
@@ -190,7 +190,7 @@ GUST_SEEDS = (2017, 1, 2)
 @pytest.mark.slow
 @pytest.mark.parametrize("vertical", ["tecs", "classic"])
 def test_6dof_in_light_turbulence_degrades_boundedly(vertical):
-    from experiments.metrics import summarize
+    from experiments.analysis.metrics import summarize
 
     alts, speeds = [], []
     for seed in GUST_SEEDS:
@@ -215,7 +215,7 @@ def test_history_gap_is_taken_on_the_circle_not_across_the_wrap():
     """Regression: edge errors either side of +-pi (3.1 and -3.1 rad) are 0.083 rad apart, not 6.2."""
     import xarray as xr
 
-    from experiments.compare import history_difference
+    from experiments.apps.compare import history_difference
 
     def ds(values):
         return xr.Dataset({"edge_error_rad": (("time", "edge"), np.array(values, dtype=float))},

@@ -15,7 +15,7 @@ def _run(tmp_path, text, *extra):
     cfg = tmp_path / "c.yaml"
     cfg.write_text(text)
     return subprocess.run(
-        [sys.executable, "-m", "experiments.cli", "run", str(cfg), "--out", str(tmp_path / "o"), "--quiet", *extra],
+        [sys.executable, "-m", "experiments.apps.cli", "run", str(cfg), "--out", str(tmp_path / "o"), "--quiet", *extra],
         capture_output=True, text=True, timeout=120,
     )
 
@@ -71,6 +71,6 @@ def test_bad_override_exits_2(tmp_path):
 
 
 def test_missing_file_exits_2(tmp_path):
-    r = subprocess.run([sys.executable, "-m", "experiments.cli", "run", str(tmp_path / "nope.yaml"), "--out", str(tmp_path)],
+    r = subprocess.run([sys.executable, "-m", "experiments.apps.cli", "run", str(tmp_path / "nope.yaml"), "--out", str(tmp_path)],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "cannot read" in r.stderr

@@ -9,12 +9,12 @@ from scipy.spatial import cKDTree
 
 from autopilot.curves import Ellipse, Racetrack
 from autopilot.gvf import GVFParams, gvf_bank
-from experiments.cli import main
-from experiments.config import ConfigError, TrajectoryConfig, load_config, parse_config
-from experiments.export import kml_text
-from experiments.metrics import summarize
-from experiments.outputs import read_dataset
-from experiments.runner import simulate
+from experiments.apps.cli import main
+from experiments.simulation.config import ConfigError, TrajectoryConfig, load_config, parse_config
+from experiments.analysis.export import kml_text
+from experiments.analysis.metrics import summarize
+from experiments.analysis.outputs import read_dataset
+from experiments.simulation.runner import simulate
 from fdm.kinematic import KinematicFleet, KinematicParams
 from formation.node import FormationNode, Kind, Message, NodeSettings, OwnSense
 

@@ -9,10 +9,10 @@ import pytest
 import yaml
 
 from autopilot.sensors import Gps, GpsSettings
-from experiments.cli import main
-from experiments.config import parse_config
-from experiments.outputs import read_dataset
-from experiments.runner import simulate
+from experiments.apps.cli import main
+from experiments.simulation.config import parse_config
+from experiments.analysis.outputs import read_dataset
+from experiments.simulation.runner import simulate
 from formation.node import FormationNode, Kind, Message, NodeSettings, OwnSense
 from formation.radio import BurstSettings, Radio, RadioSettings
 
@@ -345,7 +345,7 @@ def _five_tree(**changes):
 
 
 def test_task_offsets_are_drawn_per_aircraft_in_one_period():
-    from experiments.formation_backends import TaskClock
+    from experiments.simulation.formation import TaskClock
 
     rnd, three = TaskClock(_five_tree()), TaskClock(_cfg())
     per = rnd.per
@@ -364,13 +364,13 @@ def test_task_offsets_are_drawn_per_aircraft_in_one_period():
 
 def test_messages_carry_the_gps_time_of_their_fix():
     cfg = _cfg(duration_s=30.0)
-    from experiments.formation_backends import DistributedFormation, build_gps
+    from experiments.simulation.formation import DistributedFormation, build_gps
 
     gps = build_gps(cfg)
     form = DistributedFormation(cfg, gps)
     sent = []
     form._send = lambda messages, tick: sent.extend((tick, m) for m in messages)
-    from experiments.vehicles import build_vehicles
+    from experiments.simulation.vehicles import build_vehicles
     fleet = build_vehicles(cfg)
     for k in range(cfg.ticks(25.0)):
         st = fleet.state()
@@ -388,7 +388,7 @@ def test_messages_carry_the_gps_time_of_their_fix():
 def test_each_aircraft_and_link_draws_its_own_numbers():
     """Aircraft 1's GPS noise and the 1->2 link's drops are bit-identical with and without a fourth
     aircraft (with its own edge and traffic) and an unrelated fault."""
-    from experiments.formation_backends import DistributedFormation, build_gps
+    from experiments.simulation.formation import DistributedFormation, build_gps
 
     base = _cfg()
     extra = {"id": 4, "east_m": 50.0, "north_m": 50.0, "alt_m": 90.0, "course_deg": 0.0, "airspeed_mps": 11.0}
@@ -489,7 +489,7 @@ def test_predicted_staleness_bias_matches_the_printed_algorithm(fleet):
     last third after engage) is the linear equilibrium for the run's own ages. Noise-free GPS and a
     lossless radio (jitter and latency kept): a lost message or GPS noise adds a zero-mean wander of a few
     mrad to the mean of one window, not a bias."""
-    from experiments.metrics import summarize
+    from experiments.analysis.metrics import summarize
 
     changes = dict(formation__predict_phase=False, gps={"noise_m": 0.0, "velocity_noise_mps": 0.0},
                    network={"loss": 0.0, "latency_s": 0.05, "jitter_s": 0.05})
@@ -506,7 +506,7 @@ def test_predicted_staleness_bias_matches_the_printed_algorithm(fleet):
 
 
 def test_predicted_bias_is_zero_with_the_sender_rate_prediction():
-    from experiments.metrics import summarize
+    from experiments.analysis.metrics import summarize
 
     cfg = _cfg(gps={"noise_m": 0.0, "velocity_noise_mps": 0.0}, network={"loss": 0.0})
     s = summarize(simulate(cfg).dataset, 10.0, 10.0)
@@ -536,7 +536,7 @@ def test_join_is_repeated_until_the_neighbour_answers():
 @pytest.mark.parametrize("loss", ["bernoulli", "bursty"])
 def test_announced_leave_and_rejoin_reconverge_under_40_percent_loss(loss):
     """Ten seeds: the JOIN after an announced leave is lost 40 % of the time; every seed comes back."""
-    from experiments.metrics import summarize
+    from experiments.analysis.metrics import summarize
 
     net = {"latency_s": 0.05, "jitter_s": 0.02, "loss": 0.4} if loss == "bernoulli" else \
         {"latency_s": 0.05, "jitter_s": 0.02, "loss": 0.1, "burst": {"p_enter": 0.2, "p_exit": 0.4, "loss_bad": 1.0}}
@@ -559,7 +559,7 @@ def test_announced_leave_and_rejoin_reconverge_under_40_percent_loss(loss):
 # --- metrics that cannot flatter -----------------------------------------------------------------
 
 def test_a_run_that_stopped_early_gets_no_convergence_time():
-    from experiments.metrics import summarize
+    from experiments.analysis.metrics import summarize
 
     ds = simulate(_cfg(duration_s=90.0)).dataset
     ok = summarize(ds, 10.0, 10.0)
@@ -571,7 +571,7 @@ def test_a_run_that_stopped_early_gets_no_convergence_time():
 
 def test_no_edge_among_the_aircraft_present_is_null_not_zero():
     """Aircraft 2, the middle of the chain, leaves for good: 1 and 3 have no edge between them."""
-    from experiments.metrics import summarize
+    from experiments.analysis.metrics import summarize
 
     cfg = _cfg(duration_s=60.0, faults=[{"kind": "leave", "aircraft": 2, "start_s": 40.0}])
     s = summarize(simulate(cfg).dataset, 10.0, 10.0)
@@ -592,8 +592,8 @@ def test_matrix_mode_logs_no_table_size():
 def test_sender_rate_prediction_narrows_the_phase_band_in_wind():
     """5 m/s wind: ground speed and phase rate swing with the position on the circle, so the still-air rate
     mis-advances every neighbour; the rate the neighbour sent (from its GPS ground velocity) does not."""
-    from experiments.compare import study_metrics
-    from experiments.config import load_config
+    from experiments.apps.compare import study_metrics
+    from experiments.simulation.config import load_config
 
     bands = {}
     for mode in ("sender", "still_air"):

@@ -2,7 +2,7 @@
 
 import pytest
 
-from experiments.outputs import atomic_path, write_text
+from experiments.analysis.outputs import atomic_path, write_text
 
 
 def test_interrupted_write_leaves_the_old_file_and_no_temporary(tmp_path):

@@ -10,13 +10,13 @@ import time
 import numpy as np
 import pytest
 
-from experiments.outputs import read_dataset
+from experiments.analysis.outputs import read_dataset
 
 from .conftest import CONFIGS
 
 
 def _cli(*args, timeout=120):
-    return subprocess.run([sys.executable, "-m", "experiments.cli", *map(str, args)],
+    return subprocess.run([sys.executable, "-m", "experiments.apps.cli", *map(str, args)],
                           capture_output=True, text=True, timeout=timeout)
 
 
@@ -37,7 +37,7 @@ def test_summary_timing_adds_up(tmp_path):
 
 def test_sigint_keeps_the_log_and_an_interrupted_summary(tmp_path):
     out = tmp_path / "o"
-    p = subprocess.Popen([sys.executable, "-m", "experiments.cli", "run", str(CONFIGS / "imav2017.yaml"), "--out", str(out),
+    p = subprocess.Popen([sys.executable, "-m", "experiments.apps.cli", "run", str(CONFIGS / "imav2017.yaml"), "--out", str(out),
                           "--set", "duration_s=20000", "--set", "log_dt_s=1.0"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                          # as from a terminal: a test runner started in the background (`cmd &` in a script)
@@ -72,8 +72,8 @@ def test_a_run_too_big_for_memory_is_one_config_error(tmp_path):
 
 
 def test_run_size_estimate_covers_what_the_run_allocates():
-    from experiments.config import ConfigError, load_config
-    from experiments.runner import check_run_size, run_size_bytes, simulate
+    from experiments.simulation.config import ConfigError, load_config
+    from experiments.simulation.runner import check_run_size, run_size_bytes, simulate
 
     cfg = load_config(CONFIGS / "imav2017.yaml", ["duration_s=30"])
     ds = simulate(cfg).dataset
@@ -111,8 +111,8 @@ def test_a_misspelt_key_is_named_with_the_closest_valid_one_before_what_it_leave
 def test_without_a_graph_the_aircraft_fly_gvf_alone(tmp_path):
     """formation.enabled false runs without a graph, flying exactly as with a graph that is disabled;
     a lone aircraft needs no formation section and settles on the circle."""
-    from experiments.config import load_config, parse_config
-    from experiments.runner import simulate
+    from experiments.simulation.config import load_config, parse_config
+    from experiments.simulation.runner import simulate
 
     with_graph = simulate(load_config(CONFIGS / "imav2017.yaml", ["duration_s=60", "formation.enabled=false"])).dataset
     no_graph = simulate(load_config(CONFIGS / "imav2017.yaml", ["duration_s=60", "formation.enabled=false",
@@ -176,12 +176,12 @@ def test_sparse_modes_agree_with_the_dense_ones(graph):
 
 
 def _big_dataset(n, duration=6.0):
-    from experiments.runner import simulate
+    from experiments.simulation.runner import simulate
 
     sys.path.insert(0, str(CONFIGS.parents[1] / "bench"))
     from make_fleet import fleet_config
 
-    from experiments.config import parse_config
+    from experiments.simulation.config import parse_config
 
     return simulate(parse_config(fleet_config(n, duration))).dataset
 

@@ -9,11 +9,11 @@ import yaml
 
 from autopilot.curves import Circle
 from autopilot.gvf import GVFParams, gvf_bank
-from experiments.cli import main
-from experiments.config import load_config, parse_config
-from experiments.metrics import summarize
-from experiments.outputs import read_dataset
-from experiments.runner import simulate
+from experiments.apps.cli import main
+from experiments.simulation.config import load_config, parse_config
+from experiments.analysis.metrics import summarize
+from experiments.analysis.outputs import read_dataset
+from experiments.simulation.runner import simulate
 from fdm.kinematic import KinematicFleet, KinematicParams
 from formation.consensus import RadiusConsensus
 

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 import yaml
 
-from experiments.cli import main
-from experiments.outputs import read_dataset
-from experiments.sweep import SweepError, load_sweep, read_summary, run_sweep
+from experiments.apps.cli import main
+from experiments.analysis.outputs import read_dataset
+from experiments.apps.sweep import SweepError, load_sweep, read_summary, run_sweep
 
 from .conftest import CONFIGS, REPO
 
@@ -171,7 +171,7 @@ def test_dask_address_must_be_a_url(tmp_path, capsys):
 
 def test_sweep_plots_show_failed_runs_apart():
     """A failed run (status not ok) is a red cross on the bottom edge, not a point nor part of the mean."""
-    from experiments.sweep import plot_sweep
+    from experiments.apps.sweep import plot_sweep
 
     rows = [{"wind.speed_mps": 0.0, "seed": s, "model": "kinematic", "status": "ok", "convergence_time_s": 30.0 + s}
             for s in range(2)]

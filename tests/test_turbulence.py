@@ -9,7 +9,7 @@ import pytest
 import yaml
 from scipy.signal import welch
 
-from experiments.config import ConfigError, load_config, parse_config
+from experiments.simulation.config import ConfigError, load_config, parse_config
 from fdm.turbulence import (
     FleetAir,
     TurbulenceField,
@@ -195,8 +195,8 @@ def test_same_field_whatever_the_worker_count():
 
 
 def test_turbulence_sweep_is_bit_identical_on_one_and_two_workers(tmp_path):
-    from experiments.outputs import read_dataset
-    from experiments.sweep import load_sweep, run_sweep
+    from experiments.analysis.outputs import read_dataset
+    from experiments.apps.sweep import load_sweep, run_sweep
 
     path = tmp_path / "sweep.yaml"
     path.write_text(yaml.safe_dump({"base": str(CONFIGS / "turbulence_light.yaml"), "parameters": {
@@ -253,7 +253,7 @@ def test_kinematic_airspeed_takes_a_wind_step_and_recovers():
     """A 1 m/s tailwind step along the heading: the air-relative speed drops by 1 m/s at once (the
     aircraft's inertia) and recovers as exp(-t / airspeed_tau_s); the ground speed jumps by 0 at once
     and ends 1 m/s up; the logged wind is the steady wind plus the step."""
-    from experiments.vehicles import KinematicVehicles
+    from experiments.simulation.vehicles import KinematicVehicles
 
     d = yaml.safe_load((CONFIGS / "imav2017.yaml").read_text())
     d["aircraft"] = [{"id": 1, "east_m": 0.0, "north_m": 0.0, "alt_m": 50.0, "course_deg": 90.0, "airspeed_mps": 11.0}]
@@ -279,7 +279,7 @@ def test_kinematic_airspeed_takes_a_wind_step_and_recovers():
 
 
 def test_kinematic_wind_is_the_field_at_each_aircraft():
-    from experiments.vehicles import KinematicVehicles, build_air
+    from experiments.simulation.vehicles import KinematicVehicles, build_air
 
     cfg = load_config(CONFIGS / "turbulence_light.yaml")
     v = KinematicVehicles(cfg)
@@ -298,7 +298,7 @@ def test_kinematic_wind_is_the_field_at_each_aircraft():
 @pytest.mark.slow
 @pytest.mark.parametrize("correlation", ["spatial", "identical"])
 def test_jsbsim_flies_the_field_with_its_own_turbulence_off(correlation):
-    from experiments.vehicles import SixDofVehicles, build_air
+    from experiments.simulation.vehicles import SixDofVehicles, build_air
 
     cfg = load_config(CONFIGS / "turbulence_light.yaml", [f"wind.turbulence.correlation={correlation}"])
     v = SixDofVehicles(cfg)
@@ -323,7 +323,7 @@ def test_both_models_feel_the_gusts_alike_in_light_turbulence():
     (turbulence_light.yaml after engage; measured std 0.28-0.35 against 0.27-0.33 m/s airspeed,
     1.12-1.14 against 1.18-1.24 m/s ground speed, 0.64-0.78 against 0.65-0.78 m/s vertical wind; in the
     steady wind alone the kinematic airspeed is constant), and both log the wind they flew alike."""
-    from experiments.runner import simulate
+    from experiments.simulation.runner import simulate
 
     cfg = load_config(CONFIGS / "turbulence_light.yaml")
     kin = simulate(cfg).dataset

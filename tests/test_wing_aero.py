@@ -96,7 +96,7 @@ def test_imav2017_sixdof_converges_and_holds_altitude_and_airspeed(tmp_path, ver
 
     import yaml
 
-    from experiments.cli import main
+    from experiments.apps.cli import main
 
     from .conftest import CONFIGS
 
@@ -128,8 +128,8 @@ def test_roll_lag_of_the_6dof_wing_is_its_closed_loop_linear_model(name):
 
     from autopilot.design import (DesignTargets, closed_loop_bank_step, coefficients_from_linear_model,
                                   design_gains)
-    from experiments.config import load_config
-    from experiments.matching import fit_lag, fit_roll_lag
+    from experiments.simulation.config import load_config
+    from experiments.apps.matching import fit_lag, fit_roll_lag
     from fdm.jsbsim_wing import GeodeticOrigin
     from fdm.linmodel import control_matrix, state_matrix
     from fdm.trim import trim_level

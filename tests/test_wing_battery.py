@@ -389,8 +389,8 @@ def test_only_a_braking_esc_regenerates(cruise, brake):
 
 @pytest.mark.parametrize("brake", [False, True])
 def test_esc_brake_config_reaches_the_model(brake):
-    from experiments.config import load_config
-    from experiments.vehicles import SixDofVehicles
+    from experiments.simulation.config import load_config
+    from experiments.simulation.vehicles import SixDofVehicles
 
     cfg = load_config(Path(__file__).resolve().parents[1] / "experiments" / "configs" / "imav2017.yaml",
                       ["model=jsbsim", f"jsbsim.esc_brake={str(brake).lower()}"])

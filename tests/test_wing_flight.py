@@ -9,7 +9,7 @@ import pytest
 
 from pathlib import Path
 
-from experiments.aircraft_report import fly_turn
+from experiments.apps.aircraft_report import fly_turn
 from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, G0, JSBSimWing, Turbulence, WingInit, WingParams
 from fdm.trim import trim_level, trim_turn, wing_init
 
@@ -179,8 +179,8 @@ def test_regression_no_throttle_step_spike():
 def test_jsbsim_seed_follows_the_aircraft_id_not_its_place_in_the_list():
     # JSBSim's own turbulence draws from each wing's seed: aircraft 1 keeps its gusts when the
     # fleet is listed in another order (as its GPS, airspeed and sensor-noise streams do).
-    from experiments.config import load_config
-    from experiments.vehicles import SixDofVehicles
+    from experiments.simulation.config import load_config
+    from experiments.simulation.vehicles import SixDofVehicles
 
     over = ["model=jsbsim", "wind.turbulence.source=jsbsim", "wind.turbulence.correlation=independent"]
     seeds = []

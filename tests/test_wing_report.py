@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from experiments.aircraft_report import write_aircraft_report
+from experiments.apps.aircraft_report import write_aircraft_report
 
 from .aero_tables import aero_tables
 from .test_wing_flight import _banked_lift_radius
@@ -107,7 +107,7 @@ def test_zagi_wing_stall_is_the_elevator_and_its_margin_its_linear_tables():
     # wing15_zagi (the Zagi's pitch data the wing flew on before issue 10) runs out of elevon before
     # CLmax; its static margin measured on the flown model is -Cm_alpha / CL_alpha of its linear
     # tables, 0.5675 / 3.5016: the independent truth for the report's static_margin.
-    from experiments.aircraft_report import static_margin
+    from experiments.apps.aircraft_report import static_margin
     from fdm.jsbsim_wing import JSBSimWing, WingInit, WingParams
     from fdm.trim import min_level_speed, trim_level
 

@@ -3,7 +3,7 @@
 # (moderate), i.e. sigma_u = 0.61, 1.23 and 2.45 m/s at 50 m; the shared field in its three
 # correlations; both models; 3 seeds (turbulence draw, GPS noise, radio, sensors): 54 runs of 150 s.
 # `dcfsim sweep experiments/sweeps/turbulence_study.yaml --out runs/turbulence_study`
-# `python -m experiments.turbulence_study runs/turbulence_study docs/turbulence_study.png`
+# `python -m experiments.apps.turbulence_study runs/turbulence_study docs/turbulence_study.png`
 base: ../configs/turbulence_light.yaml
 mode: grid
 parameters:

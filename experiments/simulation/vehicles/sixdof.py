@@ -20,7 +20,7 @@ import numpy as np
 
 from autopilot.design import DesignTargets, coefficients_from_linear_model, design_gains
 from autopilot.loops import TECS, Autopilot, mix_elevons
-from experiments.config import Config
+from experiments.simulation.config import Config
 from fdm.kinematic import FleetState, KinematicFleet, KinematicParams
 from fdm.turbulence import FleetAir, milspec_low_altitude
 

@@ -10,10 +10,10 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from experiments.config import Config, config_to_yaml
-from experiments.metrics import summarize
-from experiments.outputs import write_dataset, write_json, write_text
-from experiments.runner import STATUS_INTERRUPTED, simulate
+from experiments.simulation.config import Config, config_to_yaml
+from experiments.analysis.metrics import summarize
+from experiments.analysis.outputs import write_dataset, write_json, write_text
+from experiments.simulation.runner import STATUS_INTERRUPTED, simulate
 
 
 def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = True,
@@ -52,7 +52,7 @@ def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = T
     _finish()
     if plots and result.status != STATUS_INTERRUPTED:
         t4 = time.perf_counter()
-        from experiments.plots import write_plots  # matplotlib's import is part of the plots' cost
+        from experiments.analysis.plots import write_plots  # matplotlib's import is part of the plots' cost
 
         write_plots(result.dataset, out / "plots")
         timing["plots_s"] = time.perf_counter() - t4

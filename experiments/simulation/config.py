@@ -292,7 +292,7 @@ class JSBSimConfig(_Strict):
     @model_validator(mode="after")
     def _rates(self):
         # a JSBSim model folder under aircraft/ (wing15, wing15_zagi), as the adapter loads it
-        models = Path(__file__).resolve().parents[1] / "aircraft"
+        models = Path(__file__).resolve().parents[2] / "aircraft"
         if not (models / self.aircraft / f"{self.aircraft}.xml").is_file():
             have = sorted(d.name for d in models.iterdir() if (d / f"{d.name}.xml").is_file())
             raise ValueError(f"aircraft: no JSBSim model {self.aircraft!r} under aircraft/ (have: {', '.join(have)})")

@@ -23,13 +23,13 @@ import math
 import numpy as np
 
 from autopilot.sensors import Airspeed, Gps, GpsSettings
-from experiments.config import Config
+from experiments.simulation.config import Config
 from formation.consensus import RadiusConsensus
 from formation.node import FormationNode, NodeSettings, OwnSense
 from formation.radio import BurstSettings, Radio, RadioSettings
 from formation.staleness import expected_age_s, predicted_bias
 
-# named random streams, spawned from the run's seed (3 and 4 are the 6-DOF wing's, experiments.vehicles)
+# named random streams, spawned from the run's seed (3 and 4 are the 6-DOF wing's, experiments.simulation.vehicles)
 STREAM_RADIO, STREAM_GPS, STREAM_CLOCK, STREAM_AIRSPEED = 1, 2, 5, 6
 _STALENESS_MAX_AIRCRAFT = 200  # the predicted bias walks every task of the steady window: small fleets only
 

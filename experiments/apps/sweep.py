@@ -34,8 +34,8 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from experiments.config import ConfigError, apply_override, config_to_yaml, parse_config
-from experiments.outputs import read_dataset, write_json, write_text
+from experiments.simulation.config import ConfigError, apply_override, config_to_yaml, parse_config
+from experiments.analysis.outputs import read_dataset, write_json, write_text
 
 ROW_FILE = "row.json"
 ROW_VERSION = 3  # bump when study_metrics changes: saved runs then get their rows recomputed, not rerun
@@ -181,7 +181,7 @@ def load_sweep(path) -> Sweep:
 
 def run_one(config_yaml: str, run_dir: str) -> dict:
     """Run one config (YAML text) into run_dir and return its row; the worker builds everything itself."""
-    from experiments.run import run_experiment
+    from experiments.apps.run import run_experiment
 
     cfg = parse_config(yaml.safe_load(config_yaml))
     out = Path(run_dir)
@@ -213,7 +213,7 @@ def completed_row(run_dir: Path, digest: str) -> dict | None:
 
 
 def _write_row(run_dir: Path, digest: str) -> dict:
-    from experiments.compare import study_metrics
+    from experiments.apps.compare import study_metrics
 
     row = {"config_hash": digest, "row_version": ROW_VERSION,
            **study_metrics(read_dataset(run_dir / "timeseries.nc"))}
@@ -234,7 +234,7 @@ def _pool(workers: int):
     if "fork" in multiprocessing.get_all_start_methods() and threading.active_count() == 1:
         return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork"))
     ctx = multiprocessing.get_context("forkserver")
-    ctx.set_forkserver_preload(["experiments.sweep", "experiments.run", "experiments.compare", "experiments.vehicles"])
+    ctx.set_forkserver_preload(["experiments.apps.sweep", "experiments.apps.run", "experiments.apps.compare", "experiments.simulation.vehicles"])
     return ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
 
 
@@ -443,7 +443,7 @@ def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from experiments.compare import MODEL_COLOURS, MODEL_LABELS
+    from experiments.apps.compare import MODEL_COLOURS, MODEL_LABELS
 
     x_key = _x_key(keys, rows)
     if x_key is None:
@@ -498,7 +498,7 @@ def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",
 def write_sweep_plots(rows: list[dict], keys: list[str], plot_dir: Path) -> list[Path]:
     import matplotlib.pyplot as plt
 
-    from experiments.outputs import save_figure
+    from experiments.analysis.outputs import save_figure
 
     written = []
     for name, metrics in (("convergence.png", ("convergence_time_s",)), ("sweep.png", tuple(PLOT_METRICS))):

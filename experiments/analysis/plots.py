@@ -23,8 +23,8 @@ import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from experiments.metrics import curve_errors, curve_of  # noqa: E402
-from experiments.outputs import save_figure  # noqa: E402
+from experiments.analysis.metrics import curve_errors, curve_of  # noqa: E402
+from experiments.analysis.outputs import save_figure  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
 BIG_FLEET = 24  # more series than this: distribution views, no per-aircraft legend

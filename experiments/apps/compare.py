@@ -4,7 +4,7 @@ Owns ``study_metrics`` (convergence time, steady-state phase-error and radius-er
 bank saturation, energy: read from a saved dataset, so a sweep, a compare and a re-read run give
 the same numbers), ``compare`` (one config flown by both models: two run folders, compare.json,
 overlay plots and report.md) and the overlay plots. It runs experiments through
-``experiments.run.run_experiment`` and must never touch the simulation (runner, vehicles, metrics):
+``experiments.apps.run.run_experiment`` and must never touch the simulation (runner, vehicles, metrics):
 everything here is computed from what a run wrote.
 """
 
@@ -21,9 +21,9 @@ import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 import yaml  # noqa: E402
 
-from experiments.config import Config, WindConfig  # noqa: E402
-from experiments.metrics import convergence_time, curve_errors, curve_of, summarize  # noqa: E402
-from experiments.outputs import read_dataset, save_figure, write_json, write_text  # noqa: E402
+from experiments.simulation.config import Config, WindConfig  # noqa: E402
+from experiments.analysis.metrics import convergence_time, curve_errors, curve_of, summarize  # noqa: E402
+from experiments.analysis.outputs import read_dataset, save_figure, write_json, write_text  # noqa: E402
 
 MODELS = ("kinematic", "jsbsim")
 MODEL_LABELS = {"kinematic": "kinematic", "jsbsim": "6-DOF (JSBSim)"}
@@ -134,9 +134,9 @@ def history_difference(kin: xr.Dataset, six: xr.Dataset) -> dict:
 
 
 def matched_roll_lag(cfg: Config) -> float:
-    """The kinematic roll lag that matches the 6-DOF wing (experiments.matching), fitted in still air:
+    """The kinematic roll lag that matches the 6-DOF wing (experiments.apps.matching), fitted in still air:
     the fit is of the closed-loop roll response, and gusts would only add noise to it."""
-    from experiments.matching import fit_roll_lag
+    from experiments.apps.matching import fit_roll_lag
 
     return fit_roll_lag(cfg.model_copy(update={"wind": WindConfig()}))
 
@@ -309,7 +309,7 @@ def compare(cfg: Config, out_dir, roll_tau_s: float | str | None = "match", prog
     roll_tau_s: "match" fits the kinematic roll lag to the 6-DOF wing; None keeps the config's
     ``kinematic.roll_tau_s``; a number sets it.
     """
-    from experiments.run import run_experiment
+    from experiments.apps.run import run_experiment
 
     out = Path(out_dir)
     if roll_tau_s == "match":

@@ -94,8 +94,8 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
 def _load_config(args):
     """The config of CONFIG and --set, or None after one 'config error:' line on stderr; a run whose
     logs and schedules would not fit in memory is a config error too."""
-    from experiments.config import ConfigError, load_config
-    from experiments.runner import check_run_size
+    from experiments.simulation.config import ConfigError, load_config
+    from experiments.simulation.runner import check_run_size
 
     try:
         cfg = load_config(args.config, args.overrides)
@@ -110,9 +110,9 @@ def cmd_run(args) -> int:
     cfg = _load_config(args)
     if cfg is None:
         return EXIT_BAD_INPUT
-    from experiments.run import run_experiment
+    from experiments.apps.run import run_experiment
 
-    from experiments.runner import STATUS_INTERRUPTED
+    from experiments.simulation.runner import STATUS_INTERRUPTED
 
     summary = run_experiment(cfg, args.out, progress=not args.quiet and sys.stderr.isatty(), plots=not args.no_plots,
                              keep_on_interrupt=True)
@@ -126,7 +126,7 @@ def cmd_run(args) -> int:
 
 
 def cmd_aircraft_report(args) -> int:
-    from experiments.aircraft_report import write_aircraft_report
+    from experiments.apps.aircraft_report import write_aircraft_report
     from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR
 
     if not (DEFAULT_AIRCRAFT_DIR / args.model / f"{args.model}.xml").is_file():
@@ -152,7 +152,7 @@ def cmd_compare(args) -> int:
             print(f"dcfsim: error: --roll-tau: expected match, config or seconds in [0, 10), got {args.roll_tau!r}",
                   file=sys.stderr)
             return EXIT_BAD_INPUT
-    from experiments.compare import compare
+    from experiments.apps.compare import compare
 
     r = compare(cfg, args.out, roll_tau_s=tau, progress=not args.quiet and sys.stderr.isatty())
     if not args.quiet:
@@ -166,7 +166,7 @@ def cmd_compare(args) -> int:
 
 
 def cmd_sweep(args) -> int:
-    from experiments.sweep import SweepError, load_sweep, run_sweep
+    from experiments.apps.sweep import SweepError, load_sweep, run_sweep
 
     if args.workers is not None and args.workers < 1:
         print(f"dcfsim: error: --workers: must be at least 1, got {args.workers}", file=sys.stderr)
@@ -208,7 +208,7 @@ def _saved_run(run_dir: Path):
     if not nc.is_file():
         print(f"dcfsim: error: {run_dir}: no timeseries.nc (not a run folder)", file=sys.stderr)
         return None
-    from experiments.outputs import read_dataset
+    from experiments.analysis.outputs import read_dataset
 
     try:
         return read_dataset(nc)
@@ -221,11 +221,11 @@ def cmd_plot(args) -> int:
     ds = _saved_run(args.run_dir)
     if ds is None:
         return EXIT_BAD_INPUT
-    from experiments.plots import write_plots
+    from experiments.analysis.plots import write_plots
 
     written = write_plots(ds, args.run_dir / "plots")
     if args.gif:
-        from experiments.export import write_gif
+        from experiments.analysis.export import write_gif
 
         written.append(write_gif(ds, args.run_dir / "plots" / "animation.gif"))
     print(f"{len(written)} plots -> {args.run_dir / 'plots'}")
@@ -236,7 +236,7 @@ def cmd_export(args) -> int:
     ds = _saved_run(args.run_dir)
     if ds is None:
         return EXIT_BAD_INPUT
-    from experiments.export import write_acmi, write_kml
+    from experiments.analysis.export import write_acmi, write_kml
 
     ext = "acmi" if args.acmi else "kml"
     path = args.output or args.run_dir / f"{ds.attrs['name']}.{ext}"

@@ -21,7 +21,7 @@ def _version(dist: str) -> str:
 @functools.cache
 def git_commit() -> str:
     """HEAD of the source tree, with '+dirty' for uncommitted changes; 'unknown' outside git."""
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     try:
         head = subprocess.run(
             ["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5, check=True

@@ -22,11 +22,11 @@ from tqdm import tqdm
 from autopilot.curves import Circle
 from autopilot.gvf import GVFParams, gvf_bank_on
 from autopilot.sensors import coordinated_turn_rate
-from experiments.config import Config, ConfigError, config_to_yaml
-from experiments.formation_backends import DistributedFormation, MatrixFormation, build_gps, faults_json
-from experiments.vehicles import SIXDOF_VARS, WIND_VARS, build_vehicles
-from experiments.provenance import provenance_attrs
-from experiments.tuning import keep_heap_memory
+from experiments.simulation.config import Config, ConfigError, config_to_yaml
+from experiments.simulation.formation import DistributedFormation, MatrixFormation, build_gps, faults_json
+from experiments.simulation.vehicles import SIXDOF_VARS, WIND_VARS, build_vehicles
+from experiments.simulation.provenance import provenance_attrs
+from experiments.simulation.tuning import keep_heap_memory
 from formation.consensus import RadiusConsensus
 
 STATUS_OK = "ok"

@@ -23,8 +23,8 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from experiments.metrics import curve_of
-from experiments.outputs import atomic_path, write_text
+from experiments.analysis.metrics import curve_of
+from experiments.analysis.outputs import atomic_path, write_text
 
 WGS84_A_M = 6378137.0
 WGS84_E2 = 6.69437999014e-3

@@ -7,7 +7,7 @@ the output folder. It never touches JSBSim property names (those live in
 ``fdm/jsbsim_wing.py``) and never reads or writes run results of other experiments.
 
 Exposed: ``write_aircraft_report(out_dir, model="wing15", quiet=False) -> dict`` for the
-``dcfsim aircraft-report`` CLI, and ``main(argv)`` for ``python -m experiments.aircraft_report``.
+``dcfsim aircraft-report`` CLI, and ``main(argv)`` for ``python -m experiments.apps.aircraft_report``.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from experiments.outputs import save_figure, write_json
+from experiments.analysis.outputs import save_figure, write_json
 from fdm.battery import Battery, endurance_s, esc_efficiency, pack
 from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, DEFAULT_MODEL, G0, JSBSimWing, WingInit, WingParams
 from fdm.linmodel import modes, state_matrix

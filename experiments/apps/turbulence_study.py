@@ -4,7 +4,7 @@ Owns the figure of ``experiments/sweeps/turbulence_study.yaml`` (the study metri
 turbulence intensity, one line per correlation of the shared field, kinematic beside 6-DOF) and the
 markdown table of ranges over the seeds. It reads saved results only.
 
-    python -m experiments.turbulence_study SWEEP_OUT_DIR OUT.png [--table]
+    python -m experiments.apps.turbulence_study SWEEP_OUT_DIR OUT.png [--table]
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from experiments.sweep import read_summary
+from experiments.apps.sweep import read_summary
 
 KEY_W20 = "wind.turbulence.windspeed_20ft_mps"
 KEY_CORR = "wind.turbulence.correlation"
@@ -35,7 +35,7 @@ def plot_study(rows: list[dict]):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from experiments.compare import MODEL_COLOURS, MODEL_LABELS
+    from experiments.apps.compare import MODEL_COLOURS, MODEL_LABELS
 
     xs = sorted({r[KEY_W20] for r in rows})
     fig, axes = plt.subplots(2, 2, figsize=(11, 8))
@@ -98,7 +98,7 @@ def table_markdown(rows: list[dict]) -> str:
 
 
 def main(argv=None) -> int:
-    from experiments.outputs import save_figure
+    from experiments.analysis.outputs import save_figure
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("sweep_dir")

@@ -12,12 +12,12 @@ import math
 import numpy as np
 from scipy.optimize import least_squares
 
-from experiments.config import Config
+from experiments.simulation.config import Config
 
 
 def bank_step_response(cfg: Config, bank_deg: float = 20.0, seconds: float = 3.0) -> tuple[np.ndarray, np.ndarray]:
     """Time (s) and bank (rad) of aircraft 0 of the 6-DOF fleet after a bank step at t = 0."""
-    from experiments.vehicles import SixDofVehicles
+    from experiments.simulation.vehicles import SixDofVehicles
 
     v = SixDofVehicles(cfg.model_copy(update={"model": "jsbsim"}))
     alt = np.array([a.alt_m for a in cfg.aircraft])
