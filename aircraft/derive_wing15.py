@@ -40,6 +40,8 @@ import numpy as np
 
 import aerosandbox as asb
 
+from fdm.earth import G0_MPS2
+
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "wing15" / "aero.xml"
 
@@ -62,7 +64,6 @@ STATIC_MARGIN = 0.07  # (E) middle of the 5-10 % of small reflexed flying wings
 
 # --- flight condition for the derivation ---
 MASS_KG = 0.799  # 3S1P (README build-up)
-G0 = 9.80665
 ALTITUDE_M = 250.0  # the runs fly 100 m over a 150 m origin
 CRUISE_MPS = 11.0
 CD_MISC = 0.0035 + 0.0040 + 0.0020 + 0.0015 + 0.0060  # README build-up items off the wing
@@ -153,7 +154,7 @@ def elevon_section() -> dict:
 
 def cruise_cl() -> float:
     rho = asb.Atmosphere(altitude=ALTITUDE_M).density()
-    return MASS_KG * G0 / (0.5 * rho * CRUISE_MPS**2 * AREA_M2)
+    return MASS_KG * G0_MPS2 / (0.5 * rho * CRUISE_MPS**2 * AREA_M2)
 
 
 def neutral_point() -> tuple[float, float]:

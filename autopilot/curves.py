@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import NamedTuple, Protocol
+from typing import ClassVar, NamedTuple, Protocol
 
 import numpy as np
 from scipy.special import ellipe, ellipeinc
@@ -73,6 +73,21 @@ class Curve(Protocol):
         """The curve as a JSON-able dict (curve_from_params reads it back)."""
         ...
 
+    def smallest_size_m(self) -> float:
+        """How far the level set can shrink (m) before the curve degenerates: the bound on |u_r|."""
+        ...
+
+
+class CurveKind(Protocol):
+    """A curve class as the registry ``CURVES`` holds it: the config builds it from the trajectory keys
+    it names (``config_keys``: ``trajectory.radius_m``, ``semi_axes_m``, ``straight_m``, or any key of
+    ``trajectory.params``), its centre and its rotation (rad, counter-clockwise from east)."""
+
+    config_keys: ClassVar[tuple[str, ...]]
+
+    @classmethod
+    def from_config(cls, center_en_m: tuple[float, float], rotation_rad: float, **keys) -> Curve: ...
+
 
 # --- what every closed curve derives from its length ---
 class _ClosedCurve:
@@ -111,6 +126,15 @@ def _to_enu(curve, xr, yr):
 class Circle(_ClosedCurve):
     center_en_m: tuple[float, float]
     radius_m: float
+
+    config_keys: ClassVar[tuple[str, ...]] = ("radius_m",)
+
+    @classmethod
+    def from_config(cls, center_en_m, rotation_rad, radius_m):
+        return cls(center_en_m, radius_m)
+
+    def smallest_size_m(self) -> float:
+        return self.radius_m
 
     def evaluate(self, east_m, north_m, scale_m=0.0) -> CurveEval:
         dx = east_m - self.center_en_m[0]
@@ -212,6 +236,15 @@ class Ellipse(_ClosedCurve):
     b_m: float
     rotation_rad: float = 0.0
 
+    config_keys: ClassVar[tuple[str, ...]] = ("semi_axes_m",)
+
+    @classmethod
+    def from_config(cls, center_en_m, rotation_rad, semi_axes_m):
+        return cls(center_en_m, *semi_axes_m, rotation_rad)
+
+    def smallest_size_m(self) -> float:
+        return min(self.a_m, self.b_m)
+
     def evaluate(self, east_m, north_m, scale_m=0.0) -> CurveEval:
         c, s = np.cos(self.rotation_rad), np.sin(self.rotation_rad)
         dx = east_m - self.center_en_m[0]
@@ -287,6 +320,15 @@ class Racetrack(_ClosedCurve):
     straight_m: float
     rotation_rad: float = 0.0
 
+    config_keys: ClassVar[tuple[str, ...]] = ("radius_m", "straight_m")
+
+    @classmethod
+    def from_config(cls, center_en_m, rotation_rad, radius_m, straight_m):
+        return cls(center_en_m, radius_m, straight_m, rotation_rad)
+
+    def smallest_size_m(self) -> float:
+        return self.radius_m
+
     @property
     def half_m(self) -> float:
         return 0.5 * self.straight_m
@@ -358,14 +400,16 @@ class Racetrack(_ClosedCurve):
                 "straight_m": self.straight_m, "rotation_rad": self.rotation_rad}
 
 
+# config name (trajectory.type) -> curve class; a new curve is a class following Curve and CurveKind
+# and one line here (or CURVES["name"] = MyCurve from the user's own module)
+CURVES: dict[str, type] = {"circle": Circle, "ellipse": Ellipse, "racetrack": Racetrack}
+
+
 def curve_from_params(p: dict):
-    """The inverse of Curve.params()."""
+    """The inverse of Curve.params(): the params' own keys, as from_config takes them."""
+    kind = CURVES.get(p["type"])
+    if kind is None:
+        raise ValueError(f"unknown curve type {p['type']!r}")
     c = tuple(float(v) for v in p["center_en_m"])
-    if p["type"] == "circle":
-        return Circle(c, float(p["radius_m"]))
-    if p["type"] == "ellipse":
-        a, b = p["semi_axes_m"]
-        return Ellipse(c, float(a), float(b), float(p.get("rotation_rad", 0.0)))
-    if p["type"] == "racetrack":
-        return Racetrack(c, float(p["radius_m"]), float(p["straight_m"]), float(p.get("rotation_rad", 0.0)))
-    raise ValueError(f"unknown curve type {p['type']!r}")
+    keys = {k: p[k] for k in kind.config_keys}
+    return kind.from_config(c, float(p.get("rotation_rad", 0.0)), **keys)

@@ -22,9 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fdm.earth import G0_MPS2
+
 from autopilot.curves import Circle, CurveEval
 
-G_MPS2 = 9.80665
 
 
 @dataclass(frozen=True)
@@ -70,7 +71,7 @@ def turn_rate(ev: CurveEval, vel_e, vel_n, s: float, ke: float, kd: float, groun
 
 def bank_command(omega, groundspeed_mps, max_bank_rad: float) -> np.ndarray:
     """Coordinated-turn bank (right wing down positive) for the CCW course rate omega, clamped."""
-    return np.clip(np.arctan(omega * groundspeed_mps / -G_MPS2), -max_bank_rad, max_bank_rad)
+    return np.clip(np.arctan(omega * groundspeed_mps / -G0_MPS2), -max_bank_rad, max_bank_rad)
 
 
 def gvf_bank(ev: CurveEval, vel_e, vel_n, p: GVFParams) -> np.ndarray:

@@ -14,6 +14,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from fdm.earth import G0_MPS2
+
 
 def clamp(x: float, lo: float, hi: float) -> float:
     return lo if x < lo else hi if x > hi else x
@@ -181,7 +183,7 @@ class TECS:
         self.k_h = altitude_wn  # 1/s: the height error closes at the altitude bandwidth
         self.k_v = speed_wn
         self.max_climb = max_climb_mps
-        thr_per_ste = 9.80665 / a_v2
+        thr_per_ste = G0_MPS2 / a_v2
         # throttle: unit proportional gain (an energy-rate error of 0.1 asks for the thrust that makes it
         # up); pitch: the classic loop's climb-rate damping (kp / V rad a m/s of climb-rate error);
         # integrals at half the speed bandwidth; no faster: V_dot comes from a noisy airspeed
@@ -214,7 +216,7 @@ class TECS:
         v = max(airspeed, 1.0)
         h_dot_sp = clamp(self.k_h * (alt_sp - alt), -self.max_climb, self.max_climb)
         v_dot_sp = self.k_v * (speed_sp - airspeed)
-        e_h, e_v = (h_dot_sp - climb_rate) / v, (v_dot_sp - self._v_dot) / 9.80665
+        e_h, e_v = (h_dot_sp - climb_rate) / v, (v_dot_sp - self._v_dot) / G0_MPS2
         throttle = g.throttle_trim + self.total.update(e_h + e_v, dt)
         theta_sp = g.pitch_trim_rad + g.pitch_ff_per_rad_bank * (1.0 / cos_phi - 1.0) + self.balance.update(e_h - e_v, dt)
         return clamp(theta_sp, g.min_pitch_rad, g.max_pitch_rad), clamp(throttle, 0.0, 1.0)

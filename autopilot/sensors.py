@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fdm.earth import G0_MPS2
+
 _DRAWS_PER_FIX = 4  # east, north, velocity east, velocity north: drawn always, so streams stay aligned
 
 
@@ -134,13 +136,12 @@ class Gps:
             self.fix = ok.copy()
 
 
-G_MPS2 = 9.80665
 
 
 def coordinated_turn_rate(bank_rad, airspeed_mps) -> np.ndarray:
     """psi_dot = -g tan(bank) / V (rad/s, ENU: positive bank turns clockwise). The navigation propagates
     the last fix with the turn the autopilot itself commands (its own output: no sensor, no true state)."""
-    return -G_MPS2 * np.tan(np.asarray(bank_rad, dtype=float)) / np.maximum(np.asarray(airspeed_mps, dtype=float), 1.0)
+    return -G0_MPS2 * np.tan(np.asarray(bank_rad, dtype=float)) / np.maximum(np.asarray(airspeed_mps, dtype=float), 1.0)
 
 
 class Airspeed:

@@ -24,7 +24,7 @@ from make_fleet import fleet_config, fleet_yaml  # noqa: E402
 
 from experiments.simulation.config import load_config  # noqa: E402
 from experiments.apps.run import run_experiment  # noqa: E402
-from experiments.simulation.runner import check_run_size  # noqa: E402
+from experiments.simulation.sizing import check_run_size  # noqa: E402
 
 TARGET_S = 30.0
 

@@ -17,7 +17,6 @@ import os
 import pstats
 import resource
 import sys
-import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent

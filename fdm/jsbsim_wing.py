@@ -30,22 +30,20 @@ from pathlib import Path
 import jsbsim
 
 from fdm.battery import BatteryParams, pack
+from fdm.earth import WGS84_A_M, WGS84_E2
+from fdm.records import WingLog, WingSense
 
 FT = 0.3048
 LBF = 4.4482216152605
 SLUG_FT2 = 1.3558179483314  # kg m^2 per slug ft^2
 KG_PER_LB = 0.45359237
-G0 = 9.80665
 
 DEFAULT_AIRCRAFT_DIR = Path(__file__).resolve().parents[1] / "aircraft"
 DEFAULT_MODEL = "wing15"
 
 _HALF_PI, _TWO_PI = 0.5 * math.pi, 2.0 * math.pi
 
-# WGS84
-_A = 6378137.0
-_F = 1.0 / 298.257223563
-_E2 = _F * (2.0 - _F)
+_A, _E2 = WGS84_A_M, WGS84_E2
 
 
 @dataclass(frozen=True)
@@ -647,10 +645,6 @@ class JSBSimWing:
                          g("accelerations/wdot-ft_sec2") * FT, g("accelerations/pdot-rad_sec2"),
                          g("accelerations/qdot-rad_sec2"), g("accelerations/rdot-rad_sec2"))
 
-    def body_velocity(self) -> tuple[float, float, float]:
-        g = self._get
-        return (g("velocities/u-fps") * FT, g("velocities/v-fps") * FT, g("velocities/w-fps") * FT)
-
     def mass_properties(self) -> dict:
         """Mass (kg), inertia (kg m^2) and reference geometry (m, m^2) as loaded."""
         g = self._get
@@ -688,27 +682,19 @@ class JSBSimWing:
         "electrical/esc/limit", "contact/strike",
     )
 
-    def log_values(self) -> tuple[float, ...]:
-        """What a run logs besides the autopilot's view, as a plain tuple (SI), cheaper than state():
-
-        (pitch_rad, yaw_rad, alpha_rad, elevon_left_rad, elevon_right_rad, throttle, rpm, current_a,
-        voltage_v, soc, energy_used_j, esc_limit, ground_strike)
-        """
+    def log_values(self) -> WingLog:
+        """What a run logs besides the autopilot's view (SI), cheaper than state()."""
         g = self._log_getters
         yaw = math.pi / 2 - g[1]()
         if yaw > math.pi:
             yaw -= 2 * math.pi
         elif yaw <= -math.pi:
             yaw += 2 * math.pi
-        return (g[0](), yaw, g[2](), g[3](), g[4](), self._duty, g[5](), g[6](), g[7](), g[8](), g[9](),
+        return WingLog(g[0](), yaw, g[2](), g[3](), g[4](), self._duty, g[5](), g[6](), g[7](), g[8](), g[9](),
                 g[10](), g[11]() > 0.5)
 
-    def sense(self) -> tuple[float, ...]:
-        """The flight state an autopilot loop needs, as a plain tuple (SI, ENU), cheaper than state():
-
-        (east_m, north_m, up_m, vel_e_mps, vel_n_mps, airspeed_mps, roll_rad, pitch_rad, yaw_rad,
-        p_radps, q_radps, r_radps, vel_u_mps)
-        """
+    def sense(self) -> WingSense:
+        """The flight state an autopilot loop needs (SI, ENU), cheaper than state()."""
         g = self._sense_getters
         lat, lon, h, vn, ve, vd, psi, vt, phi, theta, p, q, r = (
             g[0](), g[1](), g[2](), g[3](), g[4](), g[5](), g[6](), g[7](), g[8](), g[9](), g[10](), g[11](), g[12]())
@@ -726,10 +712,10 @@ class JSBSimWing:
             yaw -= _TWO_PI
         elif yaw <= -math.pi:
             yaw += _TWO_PI
-        return (r00 * dx + r01 * dy, r10 * dx + r11 * dy + r12 * dz, r20 * dx + r21 * dy + r22 * dz,
-                ve * FT, vn * FT, vt * FT, phi, theta, yaw, p, q, r, -vd * FT)
+        return WingSense(r00 * dx + r01 * dy, r10 * dx + r11 * dy + r12 * dz, r20 * dx + r21 * dy + r22 * dz,
+                         ve * FT, vn * FT, vt * FT, phi, theta, yaw, p, q, r, -vd * FT)
 
-    def fly(self, elevon_left: float, elevon_right: float, throttle: float, n_steps: int) -> tuple[float, ...]:
+    def fly(self, elevon_left: float, elevon_right: float, throttle: float, n_steps: int) -> WingSense:
         """set_elevons, set_throttle, step(n_steps), sense() in one call: the control tick's hot path."""
         self._set_el(-1.0 if elevon_left < -1.0 else 1.0 if elevon_left > 1.0 else elevon_left)
         self._set_er(-1.0 if elevon_right < -1.0 else 1.0 if elevon_right > 1.0 else elevon_right)
@@ -777,5 +763,5 @@ def pitch_for_flight_path(alpha: float, beta: float, phi: float, gamma: float) -
     return math.atan2(a * b + sg * root, a * a - sg * sg)
 
 
-__all__ = ["GeodeticOrigin", "Turbulence", "WingParams", "WingInit", "WingState", "BodyAccel",
+__all__ = ["GeodeticOrigin", "Turbulence", "WingParams", "WingInit", "WingState", "WingSense", "WingLog", "BodyAccel",
            "JSBSimWing", "PackView", "PropertyError", "DEFAULT_AIRCRAFT_DIR", "DEFAULT_MODEL", "pitch_for_flight_path"]

@@ -18,7 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-G_MPS2 = 9.80665
+from fdm.earth import G0_MPS2
+from fdm.records import FleetState
 
 
 @dataclass(frozen=True)
@@ -28,37 +29,6 @@ class KinematicParams:
     max_bank_rad: float
     roll_tau_s: float = 0.0  # 0 -> bank follows the command at once
     wind_en_mps: tuple[float, float] = (0.0, 0.0)
-
-
-@dataclass(frozen=True)
-class FleetState:
-    """Sensed kinematic state of a fleet, one array entry per aircraft (SI, ENU).
-
-    The same fields come out of every vehicle model, so guidance and formation never know which
-    model runs. The arrays may be views of the model's buffers: valid until its next step.
-    """
-
-    east_m: np.ndarray
-    north_m: np.ndarray
-    up_m: np.ndarray
-    vel_e_mps: np.ndarray  # ground velocity
-    vel_n_mps: np.ndarray
-    airspeed_mps: np.ndarray
-    heading_e: np.ndarray  # unit heading vector (cos psi, sin psi)
-    heading_n: np.ndarray
-    bank_rad: np.ndarray
-
-    @property
-    def heading_rad(self) -> np.ndarray:
-        return np.arctan2(self.heading_n, self.heading_e)
-
-    @property
-    def course_rad(self) -> np.ndarray:
-        return np.arctan2(self.vel_n_mps, self.vel_e_mps)
-
-    @property
-    def groundspeed_mps(self) -> np.ndarray:
-        return np.sqrt(self.vel_e_mps * self.vel_e_mps + self.vel_n_mps * self.vel_n_mps)
 
 
 # below this turn per step the arc factors come from their Taylor series (exact to round-off:
@@ -98,7 +68,7 @@ class KinematicFleet:
             raise ValueError("airspeed must be positive")
         self.bank_rad = np.zeros(n) if bank_rad is None else np.array(bank_rad, dtype=float).reshape(n)
         self.wind_e, self.wind_n = (float(w) for w in params.wind_en_mps)
-        self._minus_g_over_v = -G_MPS2 / self.airspeed_mps
+        self._minus_g_over_v = -G0_MPS2 / self.airspeed_mps
         self._vel_e = np.empty(n)
         self._vel_n = np.empty(n)
         self._steps = 0
@@ -148,7 +118,7 @@ class KinematicFleet:
         self.airspeed_mps[:] = airspeed_mps
         if np.any(self.airspeed_mps <= 0.0):
             raise ValueError("airspeed must be positive")
-        self._minus_g_over_v = -G_MPS2 / self.airspeed_mps
+        self._minus_g_over_v = -G0_MPS2 / self.airspeed_mps
         self._dt_cache = None
         self._update_velocity()
 

@@ -23,7 +23,8 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from scipy.optimize import least_squares, minimize_scalar
 
-from fdm.jsbsim_wing import G0, JSBSimWing, WingInit, pitch_for_flight_path
+from fdm.earth import G0_MPS2
+from fdm.jsbsim_wing import JSBSimWing, WingInit, pitch_for_flight_path
 
 # Residual scaling: accelerations in m/s^2; angular ones times a 0.3 m arm (about one chord)
 # so a pitch acceleration counts like the linear acceleration it causes at the elevons.
@@ -189,7 +190,7 @@ def trim_turn(wing: JSBSimWing, airspeed_mps: float, bank_rad: float, tol: float
     if x0 is None:
         lvl = trim_level(wing, airspeed_mps)
         x0 = (lvl.alpha_rad, lvl.beta_rad, lvl.elevator, lvl.aileron, lvl.throttle,
-              G0 * math.tan(bank_rad) / airspeed_mps)
+              G0_MPS2 * math.tan(bank_rad) / airspeed_mps)
 
     def unpack(x):
         return (airspeed_mps, 0.0, bank_rad, x[0], x[1], x[2], x[3], x[4], x[5])

@@ -1,5 +1,6 @@
 """Radius consensus for circular formations (eqs. 9-11 and Algorithm 1 of the paper).
 
-Owns the incidence matrix, the phase-error wrap and the radius correction u_r.
+Owns the formation laws and their registry (``formation.laws``), the incidence matrix and the matrix
+form (``formation.consensus``), the on-board node (``formation.node``), the radio and the staleness model.
 Never imports ``fdm`` or ``experiments``.
 """

@@ -1,7 +1,7 @@
 """Radius consensus in matrix form: u_r = -s k B wrap(B^T theta - z*), saturated.
 
-Owns the incidence matrix of an edge list, the phase wrap, the radius correction, the cycle test
-and the linearised convergence rates. This matrix form is the fast path for large fleets and the
+Owns the incidence matrix of an edge list, the fleet-wide application of a formation law
+(``formation.laws``), the cycle test and the linearised convergence rates. This matrix form is the fast path for large fleets and the
 test oracle for the on-board nodes; it reads a phase per aircraft and nothing else.
 
 Sign: s is the direction of travel (+1 clockwise, -1 counter-clockwise). Eq. 10 as printed,
@@ -20,6 +20,8 @@ import numpy as np
 import scipy.sparse
 import scipy.sparse.linalg
 
+from formation.laws import ConsensusLaw, FormationLaw, LawSettings, wrap_pi
+
 # Up to this many edges every mode of B^T B is computed, densely (eigh: O(m^3), ~1 s at 2000); beyond,
 # only the SPARSE_RATE_MODES slowest modes, by sparse shift-invert Lanczos. The slowest modes set the
 # convergence time; the fast ones of a big fleet die within a few task periods and a 10 000-mode
@@ -30,11 +32,6 @@ SPARSE_RATE_MODES = 8
 
 class GraphCycleWarning(UserWarning):
     """The formation graph has a cycle: the paper's stability result needs a tree."""
-
-
-def wrap_pi(angle):
-    """Wrap angles to [-pi, pi)."""
-    return (np.asarray(angle) + np.pi) % (2.0 * np.pi) - np.pi
 
 
 def incidence_matrix(edges, n: int) -> np.ndarray:
@@ -114,13 +111,16 @@ def rates_from_eigenvalues(lam, speed_mps: float, gain_m_per_rad: float, radius_
 
 
 class RadiusConsensus:
-    """The matrix-form law for a whole fleet.
+    """The matrix form for a whole fleet: every aircraft's law applied to true phases at once.
 
-    B is applied through the edge endpoint indices (B^T theta = theta[tail] - theta[head],
-    B x = bincount(tail, x) - bincount(head, x)), so a chain of 10 000 aircraft costs O(n), not O(n^2).
+    The law (``formation.laws``; the paper's by default) gets one row per aircraft and neighbour, in
+    edge order, as each on-board node's table holds them: the same phases give the same u_r as the
+    nodes, bit for bit. B^T theta is applied through the edge endpoint indices, so a chain of 10 000
+    aircraft costs O(n), not O(n^2).
     """
 
-    def __init__(self, edges, n, desired_rad, gain_m_per_rad, max_radius_change_m, direction, warn=True):
+    def __init__(self, edges, n, desired_rad, gain_m_per_rad, max_radius_change_m, direction, warn=True,
+                 law: FormationLaw | None = None):
         edges = np.asarray(edges, dtype=int).reshape(-1, 2)
         if edges.size and (edges.min() < 0 or edges.max() >= n):
             raise ValueError(f"edge endpoints must be in 0..{n - 1}")
@@ -140,18 +140,19 @@ class RadiusConsensus:
         self.gain_m_per_rad = float(gain_m_per_rad)
         self.max_radius_change_m = float(max_radius_change_m)
         self.direction = int(direction)
-
-    @property
-    def B(self) -> np.ndarray:
-        return incidence_matrix(self.edges, self.n)
+        self.law = law if law is not None else ConsensusLaw(
+            LawSettings(self.direction, self.gain_m_per_rad, self.max_radius_change_m))
+        # the rows of every table: edge k gives its tail the row (tail, head, z*_k) and its head the
+        # row (head, tail, -z*_k), edge after edge (a node's table is filled in that order)
+        m = len(edges)
+        self._owner = np.stack([self.tail, self.head], axis=1).reshape(2 * m)
+        self._other = np.stack([self.head, self.tail], axis=1).reshape(2 * m)
+        self._offset = np.stack([self.desired_rad, -self.desired_rad], axis=1).reshape(2 * m)
 
     def edge_errors(self, theta: np.ndarray) -> np.ndarray:
-        """wrap(B^T theta - z*) (rad), one per edge."""
+        """wrap(B^T theta - z*) (rad), one per edge: the logged phase error."""
         return wrap_pi(theta[self.tail] - theta[self.head] - self.desired_rad)
 
     def radius_correction(self, theta: np.ndarray) -> np.ndarray:
-        """u_r per aircraft (m), saturated to +/- max_radius_change_m."""
-        err = self.edge_errors(theta)
-        bz = np.bincount(self.tail, err, self.n) - np.bincount(self.head, err, self.n)
-        u = (-self.direction * self.gain_m_per_rad) * bz
-        return np.clip(u, -self.max_radius_change_m, self.max_radius_change_m)
+        """u_r per aircraft (m), from the law over every aircraft's rows."""
+        return self.law.radius_correction(theta[self._owner], theta[self._other], self._offset, self._owner, self.n)

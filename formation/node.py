@@ -6,9 +6,10 @@ the periodic task that turns it into the radius correction u_r, and the messages
 and what arrives in its inbox: no fleet, no runner, no true state. Never imports ``fdm`` or
 ``experiments``; the radio (``formation.radio``) is its only link to other aircraft.
 
-The law, per aircraft: u_i = -s k sum_j wrap(theta_i - theta_j - delta_ij), saturated, where delta_ij
-is z* of the edge (i, j) seen from i (z*_k if i is the tail of edge k, -z*_k if it is the head). Summed
-over the aircraft this is the matrix form -s k B wrap(B^T theta - z*).
+The law is an object (``formation.laws``; the paper's by default: u_i = -s k sum_j wrap(theta_i -
+theta_j - delta_ij), saturated, where delta_ij is z* of the edge (i, j) seen from i, z*_k if i is the
+tail of edge k and -z*_k if it is the head). The node hands it the rows of its table; the matrix form
+(``formation.consensus``) hands the same law every aircraft's rows, and gets the same u_r.
 
 What the node knows of time and phase: its own GPS fix (position, ground velocity, GPS time of the
 fix), its sensed airspeed, and the messages, which carry the GPS time of the fix they report. With
@@ -24,6 +25,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from enum import Enum
+
+import numpy as np
+
+from formation.laws import ConsensusLaw, FormationLaw, LawSettings, wrap_pi
 
 
 class Kind(str, Enum):
@@ -58,6 +63,7 @@ class NodeSettings:
     # a closed curve (autopilot.curves: phase_rad, orbital_rate_rps) whose arc-length phase replaces the
     # polar angle; None: the circle of center_en_m and radius_m
     curve: object = None
+    law: FormationLaw | None = None  # None: the paper's law (formation.laws.ConsensusLaw) with these settings
 
 
 @dataclass
@@ -96,7 +102,7 @@ _RATE_STEP_S = 0.1  # a tenth of a second of the motion: well inside any curve's
 
 
 def _wrap(a: float) -> float:
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
+    return float(wrap_pi(a))
 
 
 def quantise(theta_rad: float, quantum_rad: float) -> float:
@@ -120,6 +126,8 @@ class FormationNode:
         self.theta_rad: float | None = None
         self._joining: set[int] = set()  # neighbours asked to register us whose phase we have not heard since
         self._join_since_s = -math.inf
+        self.law = settings.law if settings.law is not None else ConsensusLaw(
+            LawSettings(settings.direction, settings.gain_m_per_rad, settings.max_radius_change_m))
 
     # --- the phase from the aircraft's own position and the curve (a circle here) ---
     def phase_of(self, east_m: float, north_m: float) -> float:
@@ -195,16 +203,17 @@ class FormationNode:
         theta_now = theta_i
         if st.predict_phase:
             theta_now += (rate_i if sender else still_air) * (now_s - own.fix_time_s)
-        total, used = 0.0, 0
+        theta_js, offsets = [], []
         for j in self.fresh(now_s):
             row = self.table[j]
             theta_j = row.theta_rad
             if st.predict_phase:
                 theta_j += (row.rate_radps if sender else still_air) * (now_s - row.stamp_s)
-            total += _wrap(theta_now - theta_j - row.offset_rad)
-            used += 1
-        u = -st.direction * st.gain_m_per_rad * total
-        u = min(max(u, -st.max_radius_change_m), st.max_radius_change_m)
+            theta_js.append(theta_j)
+            offsets.append(row.offset_rad)
+        used = len(theta_js)
+        u = float(self.law.radius_correction(np.full(used, theta_now), np.array(theta_js, dtype=float),
+                                             np.array(offsets, dtype=float), np.zeros(used, dtype=np.intp), 1)[0])
         self.u_r_m = u
         out = TaskOutput(u, st.radius_m + u, used, joins)
         if own.fix or not st.send_requires_fix:

@@ -21,6 +21,8 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from formation.consensus import incidence_matrix
+
 
 def delay_cdf(latency_s: float, jitter_s: float, dt_s: float, ticks: np.ndarray) -> np.ndarray:
     """P(a message is delivered within `ticks` ticks of its sending), delay = latency + U(0, jitter)
@@ -57,14 +59,6 @@ def expected_age_s(task_ticks: np.ndarray, send_ticks: np.ndarray, send_stamps_s
     return float(np.sum(p * (T[:, None] * dt_s - stamps[idx])) / w) if w > 0 else math.nan
 
 
-def _incidence(edges: Sequence[tuple[int, int]], n: int) -> np.ndarray:
-    E = np.asarray(edges, dtype=int).reshape(-1, 2)
-    B = np.zeros((n, len(E)))
-    B[E[:, 0], np.arange(len(E))] = 1.0
-    B[E[:, 1], np.arange(len(E))] = -1.0
-    return B
-
-
 class _Laplacian:
     """Solves L theta = r for r summing to zero on each connected component (theta: zero mean on each),
     by an LU of L + sum_c 1_c 1_c^T / n_c, which is regular."""
@@ -91,7 +85,7 @@ def equilibrium_edge_errors(edges: Sequence[tuple[int, int]], n: int, desired_ra
                             _solver: _Laplacian | None = None) -> np.ndarray:
     """z at the equilibrium B z + b = mean(b) 1 (the mean over each connected component: equal rates are
     forced only within one) with z = B^T theta - z* (edge errors, rad)."""
-    B = _incidence(edges, n)
+    B = incidence_matrix(edges, n)
     lap = _Laplacian(B) if _solver is None else _solver
     zs = np.asarray(desired_rad, dtype=float)
     return B.T @ lap.solve(B @ zs - lap.centred(b)) - zs
@@ -108,7 +102,7 @@ def predicted_bias(edges: Sequence[tuple[int, int]], n: int, desired_rad, ages_s
     """
     g = np.asarray(own_ages_s, dtype=float)
     omega = -direction * speed_mps / radius_m
-    B = _incidence(edges, n)
+    B = incidence_matrix(edges, n)
     lap = _Laplacian(B)  # once: only b changes between the steps
     z = np.zeros(len(edges))
     for _ in range(8):  # omega depends on the common radius, which depends on b: a few fixed-point steps

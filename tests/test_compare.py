@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from experiments.apps.cli import main
-from experiments.apps.compare import history_difference, study_metrics
+from experiments.analysis.study import history_difference, study_metrics
 from experiments.simulation.config import load_config
 from experiments.analysis.metrics import convergence_time
 from experiments.simulation.runner import simulate
@@ -215,7 +215,7 @@ def test_history_gap_is_taken_on_the_circle_not_across_the_wrap():
     """Regression: edge errors either side of +-pi (3.1 and -3.1 rad) are 0.083 rad apart, not 6.2."""
     import xarray as xr
 
-    from experiments.apps.compare import history_difference
+    from experiments.analysis.study import history_difference
 
     def ds(values):
         return xr.Dataset({"edge_error_rad": (("time", "edge"), np.array(values, dtype=float))},

@@ -364,7 +364,8 @@ def test_task_offsets_are_drawn_per_aircraft_in_one_period():
 
 def test_messages_carry_the_gps_time_of_their_fix():
     cfg = _cfg(duration_s=30.0)
-    from experiments.simulation.formation import DistributedFormation, build_gps
+    from experiments.simulation.formation import DistributedFormation
+    from experiments.simulation.sensing import build_gps
 
     gps = build_gps(cfg)
     form = DistributedFormation(cfg, gps)
@@ -388,7 +389,8 @@ def test_messages_carry_the_gps_time_of_their_fix():
 def test_each_aircraft_and_link_draws_its_own_numbers():
     """Aircraft 1's GPS noise and the 1->2 link's drops are bit-identical with and without a fourth
     aircraft (with its own edge and traffic) and an unrelated fault."""
-    from experiments.simulation.formation import DistributedFormation, build_gps
+    from experiments.simulation.formation import DistributedFormation
+    from experiments.simulation.sensing import build_gps
 
     base = _cfg()
     extra = {"id": 4, "east_m": 50.0, "north_m": 50.0, "alt_m": 90.0, "course_deg": 0.0, "airspeed_mps": 11.0}
@@ -592,7 +594,7 @@ def test_matrix_mode_logs_no_table_size():
 def test_sender_rate_prediction_narrows_the_phase_band_in_wind():
     """5 m/s wind: ground speed and phase rate swing with the position on the circle, so the still-air rate
     mis-advances every neighbour; the rate the neighbour sent (from its GPS ground velocity) does not."""
-    from experiments.apps.compare import study_metrics
+    from experiments.analysis.study import study_metrics
     from experiments.simulation.config import load_config
 
     bands = {}

@@ -43,7 +43,7 @@ def test_compass_heading_is_90_minus_the_enu_angle():
 
 def _local(lat, lon):
     """Back to local metres with the same small-area approximation, for comparisons with the log."""
-    from experiments.analysis.export import radii_of_curvature
+    from fdm.earth import radii_of_curvature
 
     r_m, r_n = radii_of_curvature(ORIGIN[0])
     return (np.radians(lon - ORIGIN[1]) * r_n * math.cos(math.radians(ORIGIN[0])),

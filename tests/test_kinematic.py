@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from fdm.kinematic import G_MPS2, KinematicFleet, KinematicParams
+from fdm.earth import G0_MPS2 as G_MPS2
+from fdm.kinematic import KinematicFleet, KinematicParams
 
 
 def fit_circle(x, y):

@@ -73,7 +73,8 @@ def test_a_run_too_big_for_memory_is_one_config_error(tmp_path):
 
 def test_run_size_estimate_covers_what_the_run_allocates():
     from experiments.simulation.config import ConfigError, load_config
-    from experiments.simulation.runner import check_run_size, run_size_bytes, simulate
+    from experiments.simulation.runner import simulate
+    from experiments.simulation.sizing import check_run_size, run_size_bytes
 
     cfg = load_config(CONFIGS / "imav2017.yaml", ["duration_s=30"])
     ds = simulate(cfg).dataset

@@ -10,7 +10,8 @@ import pytest
 from pathlib import Path
 
 from experiments.apps.aircraft_report import fly_turn
-from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, G0, JSBSimWing, Turbulence, WingInit, WingParams
+from fdm.earth import G0_MPS2 as G0
+from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, JSBSimWing, Turbulence, WingInit, WingParams
 from fdm.trim import trim_level, trim_turn, wing_init
 
 CONFIGS = Path(__file__).resolve().parents[1] / "experiments" / "configs"

@@ -1,7 +1,8 @@
 """Exports of a saved run: Tacview ACMI 2.2 text, KML tracks, and a GIF animation.
 
-Owns the local ENU -> geodetic conversion of the exports (flat earth around the configured origin)
-and the three file formats. It reads a saved dataset (timeseries.nc) and its attributes only, and
+Owns the local ENU -> geodetic conversion of the exports (flat earth around the configured origin),
+the file formats, and the registry ``EXPORTERS`` of the formats ``dcfsim export --format`` and
+``dcfsim run --export`` name (a new format is an ``Exporter`` and one line in it). It reads a saved dataset (timeseries.nc) and its attributes only, and
 must never touch the simulation.
 
 The conversion is the small-area (tangent plane) approximation: latitude from the meridian radius
@@ -16,18 +17,20 @@ import json
 import math
 import os
 from datetime import datetime, timezone
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol
 from xml.sax.saxutils import escape
 
 import numpy as np
 import xarray as xr
-import yaml
 
 from experiments.analysis.metrics import curve_of
+from experiments.runfile import saved_config
+from fdm.earth import radii_of_curvature
 from experiments.analysis.outputs import atomic_path, write_text
 
-WGS84_A_M = 6378137.0
-WGS84_E2 = 6.69437999014e-3
 # The IMAV 2017 competition opened in Toulouse on 18 September 2017; the config has no date, and the
 # run's time 0 is put there so that Tacview shows a plausible day. Only the offsets are simulated.
 REFERENCE_TIME = datetime(2017, 9, 18, 10, 0, 0, tzinfo=timezone.utc)
@@ -37,15 +40,8 @@ _KML_COLOURS = ("ff0000ff", "ffff0000", "ff00aa00", "ff0080ff", "ffff00aa", "ff0
 
 def origin_of(ds: xr.Dataset) -> tuple[float, float, float]:
     """(lat_deg, lon_deg, alt_m) of the run's ENU origin, from the config saved with it."""
-    o = yaml.safe_load(ds.attrs["config_yaml"]).get("origin") or {}
+    o = saved_config(ds.attrs).get("origin") or {}
     return float(o.get("lat_deg", 43.5649)), float(o.get("lon_deg", 1.4816)), float(o.get("alt_m", 150.0))
-
-
-def radii_of_curvature(lat_deg: float) -> tuple[float, float]:
-    """Meridian (north-south) and prime-vertical (east-west) radii of curvature, metres."""
-    s2 = math.sin(math.radians(lat_deg)) ** 2
-    w = math.sqrt(1.0 - WGS84_E2 * s2)
-    return WGS84_A_M * (1.0 - WGS84_E2) / w**3, WGS84_A_M / w
 
 
 def enu_to_geodetic(east_m, north_m, up_m, origin: tuple[float, float, float]):
@@ -111,8 +107,8 @@ def write_acmi(ds: xr.Dataset, path) -> Path:
     return Path(path)
 
 
-def _circle_coords(ds, origin, n=73) -> str:
-    """The target curve (any closed curve; the name stays for the circle it was first)."""
+def _curve_coords(ds, origin, n=73) -> str:
+    """The target curve as KML coordinates on the ground."""
     e, nn = curve_of(ds).points(n)
     lat, lon, _ = enu_to_geodetic(e, nn, np.zeros(n), origin)
     return " ".join(f"{x:.7f},{y:.7f},0" for x, y in zip(lon, lat))
@@ -143,7 +139,7 @@ def kml_text(ds: xr.Dataset) -> str:
         ]
     parts += [
         f"<Placemark><name>target {type(curve_of(ds)).__name__.lower()}</name>",
-        f"<LineString><altitudeMode>clampToGround</altitudeMode><coordinates>{_circle_coords(ds, origin)}"
+        f"<LineString><altitudeMode>clampToGround</altitudeMode><coordinates>{_curve_coords(ds, origin)}"
         "</coordinates></LineString></Placemark>",
         "</Document>",
         "</kml>",
@@ -154,6 +150,38 @@ def kml_text(ds: xr.Dataset) -> str:
 def write_kml(ds: xr.Dataset, path) -> Path:
     write_text(Path(path), kml_text(ds))
     return Path(path)
+
+
+class Exporter(Protocol):
+    """A file format a saved run can be written in: ``write(ds, path)`` writes the whole file atomically
+    (``experiments.analysis.outputs``) from the dataset alone and returns its path; ``suffix`` names the
+    default file, RUN_DIR/<run name>.<suffix>."""
+
+    suffix: str
+
+    def write(self, ds: xr.Dataset, path) -> Path: ...
+
+
+@dataclass(frozen=True)
+class TextExporter:
+    """An exporter of a text format: the text of the whole file from the dataset."""
+
+    suffix: str
+    text: Callable[[xr.Dataset], str]
+
+    def write(self, ds: xr.Dataset, path) -> Path:
+        write_text(Path(path), self.text(ds))
+        return Path(path)
+
+
+# `dcfsim export --format NAME` and `dcfsim run --export NAME` name these
+EXPORTERS: dict[str, Exporter] = {"acmi": TextExporter("acmi", acmi_text), "kml": TextExporter("kml", kml_text)}
+
+
+def export_run(ds: xr.Dataset, name: str, run_dir, path=None) -> Path:
+    """Write the run in the format `name` (a key of EXPORTERS) to `path`, or to RUN_DIR/<run name>.<suffix>."""
+    exporter = EXPORTERS[name]
+    return exporter.write(ds, path if path is not None else Path(run_dir) / f"{ds.attrs['name']}.{exporter.suffix}")
 
 
 def write_gif(ds: xr.Dataset, path, frame_dt_s: float = 2.0, fps: int = 8, dpi: int = 50, trail_s: float = 15.0) -> Path:

@@ -14,6 +14,7 @@ import xarray as xr
 from scipy.spatial import cKDTree
 
 from autopilot.curves import Circle, curve_from_params
+from experiments.runfile import HOLD_VARS, Status, curve_center_en_m, in_steady_window, reference_radius_m, status_of
 from formation.consensus import DENSE_RATE_MAX_EDGES, edge_modes, incidence_matrix, predicted_rates, rates_from_eigenvalues
 
 # measured rates are fitted on the linear, unsaturated part of each mode's decay
@@ -60,7 +61,7 @@ def measured_rates(ds: xr.Dataset, max_radius_change_m: float, t_from: float | N
         lam, vecs = modes
     t = ds.time.values
     z = ds.edge_error_rad.values
-    unsat = np.all(np.abs(ds.radius_cmd_m.values - ds.attrs["circle_radius_m"]) < 0.999 * max_radius_change_m, axis=1)
+    unsat = np.all(np.abs(ds.radius_cmd_m.values - reference_radius_m(ds.attrs)) < 0.999 * max_radius_change_m, axis=1)
     engaged = t >= (ds.attrs["engage_s"] if t_from is None else t_from)
     out: list[float | None] = []
     for i in range(len(lam)):
@@ -142,14 +143,13 @@ def curve_of(ds: xr.Dataset):
     before curves were recorded."""
     if "curve_json" in ds.attrs:
         return curve_from_params(json.loads(ds.attrs["curve_json"]))
-    a = ds.attrs
-    return Circle((a["circle_center_e_m"], a["circle_center_n_m"]), a["circle_radius_m"])
+    return Circle(curve_center_en_m(ds.attrs), reference_radius_m(ds.attrs))
 
 
 def curve_errors(ds: xr.Dataset) -> np.ndarray:
     """Signed distance (m, positive outside) of each aircraft to its commanded curve, the nominal one
-    shifted by u_r (time x aircraft). The shift is radius_cmd_m - circle_radius_m (R + u_r - R)."""
-    shift = ds.radius_cmd_m.values - ds.attrs["circle_radius_m"]
+    shifted by u_r (time x aircraft). The shift is radius_cmd_m - reference_radius_m (R + u_r - R)."""
+    shift = ds.radius_cmd_m.values - reference_radius_m(ds.attrs)
     return curve_of(ds).distance_m(ds.east_m.values, ds.north_m.values, shift)
 
 
@@ -165,7 +165,7 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     t = ds.time.values
     engage = float(a["engage_s"])
     err_all = ds.edge_error_rad.values
-    ce, cn = a["circle_center_e_m"], a["circle_center_n_m"]
+    ce, cn = curve_center_en_m(a)
     dist = np.hypot(ds.east_m.values - ce, ds.north_m.values - cn)
     dist_area = np.hypot(ds.east_m.values - a["area_center_e_m"], ds.north_m.values - a["area_center_n_m"])
     after = t >= engage - 1e-9
@@ -173,7 +173,7 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     ids = [int(x) for x in ds.aircraft.values]
     index = {x: k for k, x in enumerate(ids)}
     edges = [(index[int(i)], index[int(j)]) for i, j in zip(ds.edge_tail.values, ds.edge_head.values)]
-    R = a["circle_radius_m"]
+    R = reference_radius_m(a)
     if len(edges) <= DENSE_RATE_MAX_EDGES:  # every mode, dense
         pred = predicted_rates(incidence_matrix(edges, len(ids)), speed, gain_m_per_rad, R).tolist() if edges else []
         rate_modes, rates_computed = None, "all"
@@ -207,7 +207,7 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     synced &= measured
 
     conv, note = None, None
-    if a["status"] != "ok":
+    if status_of(a["status"]) is not Status.OK:
         note = f"run stopped early ({a['status']}): no convergence time from a truncated log"
     elif not edges:
         note = "no formation graph (one aircraft or formation disabled): nothing to converge"
@@ -218,7 +218,7 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         if conv is None:
             note = "the largest edge error is not below the tolerance at the end of the run"
     t_end = t[-1] if t.size else t_ref
-    steady = (t >= t_ref + 2.0 * (t_end - t_ref) / 3.0 - 1e-9) if t_end > t_ref else np.zeros(t.size, dtype=bool)
+    steady = in_steady_window(t, t_ref, t_end)
     staleness = json.loads(a.get("staleness_json", "{}"))
 
     def _max(x):
@@ -229,8 +229,12 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     length = float(curve.length_m())
     curve_err = np.abs(curve_errors(ds)[-1])[present] if t.size else np.zeros(0)
 
+    predicted_note = None
+    if not int(a.get("law_predictions_apply", 1)):  # the linearisation is of the consensus law
+        pred, predicted_note = None, f"not predicted: the linear rates are of the consensus law, not of {a.get('formation_law')}"
     out = {
         "status": a["status"],
+        "termination": a.get("termination", status_of(a["status"]).value),
         "model": a["model"],
         "name": a["name"],
         "seed": int(a["seed"]),
@@ -259,6 +263,7 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         "left_area": bool(np.any(dist_area[after] > a["area_radius_m"])),
         "min_separation_m": min_separation(ds),
         "predicted_rates": pred,
+        **({"predicted_rates_note": predicted_note} if predicted_note else {}),
         "measured_rates": measured_rates(ds, max_radius_change_m, t_ref, rate_modes),
         "rates_computed": rates_computed,
         "time_in_formation_s": {str(ids[q]): round(float(in_form[:, q].sum() * log_dt), 9) for q in range(len(ids))},
@@ -270,13 +275,14 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
            if staleness else {}),
     }
     out.update(json.loads(a.get("messages_json", "{}")))
-    if "alt_sp_m" in ds:  # 6-DOF: holds judged after capture (from engage on), energy per aircraft
+    if all(v in ds for v in HOLD_VARS):  # a model with altitude and airspeed loops: judged after capture (from engage on)
         alt_err = np.abs(ds.up_m.values - ds.alt_sp_m.values)[after]
         spd_err = np.abs(ds.airspeed_mps.values - ds.airspeed_sp_mps.values)[after]
         out["max_altitude_error_m"] = _max(alt_err)
         out["rms_altitude_error_m"] = float(np.sqrt(np.nanmean(alt_err**2))) if alt_err.size else None
         out["max_airspeed_error_mps"] = _max(spd_err)
         out["rms_airspeed_error_mps"] = float(np.sqrt(np.nanmean(spd_err**2))) if spd_err.size else None
+    if "energy_used_j" in ds:  # a model with a battery: energy per aircraft
         energy = ds.energy_used_j.values[-1] / 3600.0
         out["energy_used_wh"] = {str(ids[q]): float(energy[q]) for q in range(len(ids))}
         out["final_soc"] = {str(ids[q]): float(ds.soc.values[-1, q]) for q in range(len(ids))}

@@ -25,6 +25,7 @@ import xarray as xr  # noqa: E402
 
 from experiments.analysis.metrics import curve_errors, curve_of  # noqa: E402
 from experiments.analysis.outputs import save_figure  # noqa: E402
+from experiments.runfile import reference_radius_m  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
 BIG_FLEET = 24  # more series than this: distribution views, no per-aircraft legend
@@ -182,9 +183,9 @@ def _per_aircraft(ds, var, scale, ylabel, title, ax=None, ref=None):
 def plot_radius(ds, ax=None):
     if curve_label(ds) != "target circle":  # the level set's shift, about the radius of the equal-length circle
         return _per_aircraft(ds, "radius_cmd_m", lambda x: x, "L / 2 pi + u_r (m)", "commanded curve (shift u_r)", ax,
-                             ds.attrs["circle_radius_m"])
+                             reference_radius_m(ds.attrs))
     return _per_aircraft(
-        ds, "radius_cmd_m", lambda x: x, "commanded radius R + u_r (m)", "commanded radius", ax, ds.attrs["circle_radius_m"]
+        ds, "radius_cmd_m", lambda x: x, "commanded radius R + u_r (m)", "commanded radius", ax, reference_radius_m(ds.attrs)
     )
 
 
@@ -268,6 +269,8 @@ def plot_sixdof(ds: xr.Dataset):
 
 
 SIXDOF_PLOTS = {"sixdof.png": plot_sixdof}
+# what plot_sixdof draws: any model that logs all of these gets it
+SIXDOF_PLOT_VARS = ("alt_sp_m", "airspeed_sp_mps", "pitch_rad", "elevon_left_rad", "throttle", "current_a", "voltage_v")
 
 
 def plot_overview(ds: xr.Dataset):
@@ -287,7 +290,7 @@ def write_plots(ds: xr.Dataset, plot_dir: Path) -> list[Path]:
     plots = dict(PLOTS)
     if "table_size" in ds and ds.attrs.get("formation_mode") == "distributed":
         plots.update(DISTRIBUTED_PLOTS)
-    if "alt_sp_m" in ds:
+    if all(v in ds for v in SIXDOF_PLOT_VARS):
         plots.update(SIXDOF_PLOTS)
     for name, fn in {**plots, "overview.png": plot_overview}.items():
         fig = fn(ds)

@@ -22,7 +22,8 @@ import numpy as np
 
 from experiments.analysis.outputs import save_figure, write_json
 from fdm.battery import Battery, endurance_s, esc_efficiency, pack
-from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, DEFAULT_MODEL, G0, JSBSimWing, WingInit, WingParams
+from fdm.earth import G0_MPS2
+from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, DEFAULT_MODEL, JSBSimWing, WingInit, WingParams
 from fdm.linmodel import modes, state_matrix
 from fdm.trim import (ARM_M, TrimPoint, evaluate, max_climb, max_level_speed, min_level_speed, trim_level,
                       trim_turn, wing_init)
@@ -99,7 +100,7 @@ def fly_turn(model: str, aircraft_dir: Path, bank_rad: float, airspeed_mps: floa
     radius = float(math.sqrt(sol[2] + sol[0] ** 2 + sol[1] ** 2))
     v_mean, phi_mean = float(vh.mean()), float(bank.mean())
     return {"radius_m": radius, "mean_bank_deg": math.degrees(phi_mean), "mean_speed_mps": v_mean,
-            "formula_radius_m": v_mean ** 2 / (G0 * math.tan(abs(phi_mean))),
+            "formula_radius_m": v_mean ** 2 / (G0_MPS2 * math.tan(abs(phi_mean))),
             "trim_radius_m": tt.turn_radius_m, "beta_deg": math.degrees(tt.beta_rad),
             "aileron_deg": math.degrees(tt.aileron_rad), "height_change_m": float(up[-1] - up[0]),
             "alpha_deg": math.degrees(tt.alpha_rad), "pitch_deg": math.degrees(tt.pitch_rad),
@@ -248,7 +249,7 @@ def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None)
         "best_climb_speed_mps": climb.airspeed_mps,
         "max_climb_current_a": climb.battery_current_a,
         "turn_radius_m": turn_cw["radius_m"],
-        "turn_radius_formula_m": CRUISE_MPS ** 2 / (G0 * math.tan(bank)),
+        "turn_radius_formula_m": CRUISE_MPS ** 2 / (G0_MPS2 * math.tan(bank)),
         "turn_cw": {k: v for k, v in turn_cw.items() if not k.startswith("track")},
         "turn_ccw": {k: v for k, v in turn_ccw.items() if not k.startswith("track")},
         "cruise_power_w_3s1p": cruise.power_w,

@@ -34,6 +34,8 @@ def _parser() -> argparse.ArgumentParser:
     )
     run.add_argument("--quiet", action="store_true", help="no progress bar, no summary on stdout")
     run.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    run.add_argument("--export", dest="exports", action="append", default=[], metavar="FORMAT",
+                     help="also write the run in this format beside it (acmi, kml, or a registered one); repeatable")
     rep = sub.add_parser("aircraft-report", help="trim, performance, endurance and modes of the JSBSim wing")
     rep.add_argument("--model", default="wing15", help="JSBSim model name under aircraft/")
     rep.add_argument("--out", type=Path, required=True, help="output folder")
@@ -66,8 +68,10 @@ def _study_parsers(sub) -> None:
     ex = sub.add_parser("export", help="export a saved run to Tacview ACMI or KML")
     ex.add_argument("run_dir", type=Path)
     fmt = ex.add_mutually_exclusive_group(required=True)
-    fmt.add_argument("--acmi", action="store_true", help="Tacview ACMI 2.2 text: RUN_DIR/<name>.acmi")
-    fmt.add_argument("--kml", action="store_true", help="KML, one track per aircraft: RUN_DIR/<name>.kml")
+    fmt.add_argument("--format", dest="format", metavar="FORMAT",
+                     help="an export format: acmi (Tacview ACMI 2.2 text), kml (one track per aircraft), or a registered one")
+    fmt.add_argument("--acmi", dest="format", action="store_const", const="acmi", help="--format acmi: RUN_DIR/<name>.acmi")
+    fmt.add_argument("--kml", dest="format", action="store_const", const="kml", help="--format kml: RUN_DIR/<name>.kml")
     ex.add_argument("--output", type=Path, default=None, help="file to write instead of the default")
 
 
@@ -95,7 +99,7 @@ def _load_config(args):
     """The config of CONFIG and --set, or None after one 'config error:' line on stderr; a run whose
     logs and schedules would not fit in memory is a config error too."""
     from experiments.simulation.config import ConfigError, load_config
-    from experiments.simulation.runner import check_run_size
+    from experiments.simulation.sizing import check_run_size
 
     try:
         cfg = load_config(args.config, args.overrides)
@@ -106,17 +110,32 @@ def _load_config(args):
         return None
 
 
+def _unknown_format(name: str) -> str | None:
+    """One line naming a format that no exporter has (with the closest one), None if it is known."""
+    from experiments.analysis.export import EXPORTERS
+    from experiments.simulation.config import check_registered
+
+    try:
+        check_registered("format", name, EXPORTERS, "export format")
+    except ValueError as err:
+        return str(err)
+    return None
+
+
 def cmd_run(args) -> int:
+    for name in args.exports:
+        if (bad := _unknown_format(name)) is not None:
+            print(f"dcfsim: error: --export {bad}", file=sys.stderr)
+            return EXIT_BAD_INPUT
     cfg = _load_config(args)
     if cfg is None:
         return EXIT_BAD_INPUT
     from experiments.apps.run import run_experiment
-
-    from experiments.simulation.runner import STATUS_INTERRUPTED
+    from experiments.runfile import Status
 
     summary = run_experiment(cfg, args.out, progress=not args.quiet and sys.stderr.isatty(), plots=not args.no_plots,
-                             keep_on_interrupt=True)
-    if summary["status"] == STATUS_INTERRUPTED:
+                             keep_on_interrupt=True, exports=tuple(args.exports))
+    if summary["status"] == Status.INTERRUPTED.value:
         print(f"dcfsim: interrupted at t={summary['duration_s']:g} s; log and summary so far -> {args.out}",
               file=sys.stderr)
         return EXIT_INTERRUPTED
@@ -233,15 +252,16 @@ def cmd_plot(args) -> int:
 
 
 def cmd_export(args) -> int:
+    if (bad := _unknown_format(args.format)) is not None:
+        print(f"dcfsim: error: --{bad}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     ds = _saved_run(args.run_dir)
     if ds is None:
         return EXIT_BAD_INPUT
-    from experiments.analysis.export import write_acmi, write_kml
+    from experiments.analysis.export import export_run
 
-    ext = "acmi" if args.acmi else "kml"
-    path = args.output or args.run_dir / f"{ds.attrs['name']}.{ext}"
-    (write_acmi if args.acmi else write_kml)(ds, path)
-    print(f"{ext.upper()} -> {path}")
+    path = export_run(ds, args.format, args.run_dir, args.output)
+    print(f"{args.format.upper()} -> {path}")
     return EXIT_OK
 
 

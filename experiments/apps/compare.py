@@ -1,11 +1,8 @@
 """Kinematic against 6-DOF on one scenario, and the study yardstick both are judged by.
 
-Owns ``study_metrics`` (convergence time, steady-state phase-error and radius-error bands, time at
-bank saturation, energy: read from a saved dataset, so a sweep, a compare and a re-read run give
-the same numbers), ``compare`` (one config flown by both models: two run folders, compare.json,
-overlay plots and report.md) and the overlay plots. It runs experiments through
-``experiments.apps.run.run_experiment`` and must never touch the simulation (runner, vehicles, metrics):
-everything here is computed from what a run wrote.
+Owns ``compare`` (one config flown by both models: two run folders, compare.json, overlay plots and
+report.md) and the overlay plots. It runs experiments through ``experiments.apps.run.run_experiment``;
+every figure it reports is computed from what a run wrote (``experiments.analysis.study``).
 """
 
 from __future__ import annotations
@@ -19,92 +16,16 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
-import yaml  # noqa: E402
 
 from experiments.simulation.config import Config, WindConfig  # noqa: E402
-from experiments.analysis.metrics import convergence_time, curve_errors, curve_of, summarize  # noqa: E402
+from experiments.analysis.metrics import curve_of  # noqa: E402
+from experiments.analysis.study import history_difference, study_metrics  # noqa: E402
 from experiments.analysis.outputs import read_dataset, save_figure, write_json, write_text  # noqa: E402
+from experiments.runfile import reference_radius_m, saved_config  # noqa: E402
 
 MODELS = ("kinematic", "jsbsim")
 MODEL_LABELS = {"kinematic": "kinematic", "jsbsim": "6-DOF (JSBSim)"}
 MODEL_COLOURS = {"kinematic": "tab:blue", "jsbsim": "tab:orange"}
-
-# The bank command counts as saturated within this margin of the limit: the GVF clips exactly at the
-# limit, and the margin only absorbs the rounding of degrees -> radians between the config and the GVF.
-_SATURATION_MARGIN_RAD = math.radians(0.01)
-# The steady state: the last third of the time after engage (for imav2017, 150 s with engage at 20 s:
-# the last 43 s, well after the 28 s convergence). A fixed share of the run, not "after convergence",
-# so that a run which never converges still has a band to show.
-_STEADY_FRACTION = 1.0 / 3.0
-
-
-def _config_of(ds: xr.Dataset) -> dict:
-    return yaml.safe_load(ds.attrs["config_yaml"])
-
-
-def study_metrics(ds: xr.Dataset) -> dict:
-    """The wind study's metrics of one saved run (SI units, radians; None where not defined).
-
-    - ``convergence_time_s``: as summary.json (from engage, or the last rejoin).
-    - ``convergence_time_2tol_s``: the same at twice ``formation.convergence_tol_rad``: in wind the
-      steady phase-error band is as wide as the nominal tolerance, and only this one still measures
-      how fast the formation converges.
-    - ``phase_error_band_rad``: largest |edge phase error| in the steady state.
-    - ``radius_error_band_m``: largest |distance to the centre - commanded radius| in the steady state
-      (circles only; None on another curve).
-    - ``curve_error_band_m``: largest distance to the commanded curve (the nominal one shifted by u_r)
-      in the steady state, for any curve (on a circle, the radius-error band).
-    - ``bank_saturated_s``: after engage, the longest time any one aircraft spent with its bank command
-      at the limit ``guidance.max_bank_deg`` (the GVF asks for more than it may have).
-    - ``energy_used_wh``: battery energy per aircraft, mean over the fleet (6-DOF only; the kinematic
-      model has no power model).
-    """
-    cfg = _config_of(ds)
-    f = cfg["formation"]
-    s = summarize(ds, f["max_radius_change_m"], f["gain_m_per_rad"])
-    t = ds.time.values
-    engage = float(ds.attrs["engage_s"])
-    after = t >= engage - 1e-9
-    steady = t >= t[-1] - _STEADY_FRACTION * (t[-1] - engage) - 1e-9 if t.size else after
-    dist = np.hypot(ds.east_m.values - ds.attrs["circle_center_e_m"], ds.north_m.values - ds.attrs["circle_center_n_m"])
-    away = ds.away.values > 0.5
-    radius_err = np.where(away, np.nan, np.abs(dist - ds.radius_cmd_m.values))[steady]
-    curve_err = np.where(away, np.nan, np.abs(curve_errors(ds)))[steady]
-    phase_err = np.abs(ds.edge_error_rad.values[steady])
-    limit = math.radians(cfg["guidance"]["max_bank_deg"])
-    saturated = np.abs(ds.bank_cmd_rad.values[after]) >= limit - _SATURATION_MARGIN_RAD
-    log_dt = float(ds.attrs["log_dt_s"])
-    present = set(s["aircraft_present_at_end"])  # as summary.json: edges between aircraft present at the end
-    live = [k for k, (i, j) in enumerate(zip(ds.edge_tail.values, ds.edge_head.values))
-            if int(i) in present and int(j) in present]
-
-    def _peak(x):
-        return float(np.nanmax(x)) if x.size and np.any(np.isfinite(x)) else None
-
-    energy = None
-    if "energy_used_j" in ds:
-        energy = float(np.mean(ds.energy_used_j.values[-1])) / 3600.0
-    return {
-        "status": s["status"],
-        "model": s["model"],
-        "seed": s["seed"],
-        "wind_speed_mps": float(cfg["wind"]["speed_mps"]),
-        "turbulence": None if cfg["wind"].get("turbulence") is None else cfg["wind"]["turbulence"]["severity"],
-        "convergence_time_s": s["convergence_time_s"],
-        # as convergence_time_s: none for a run that stopped early or has no edge left (summary.json says why)
-        "convergence_time_2tol_s": convergence_time(t, ds.edge_error_rad.values[:, live], s["convergence_reference_s"],
-                                                    2.0 * s["convergence_tol_rad"])
-        if s["status"] == "ok" and live else None,
-        "final_phase_error_max_rad": s["final_phase_error_max_rad"],
-        "phase_error_band_rad": _peak(phase_err),
-        "radius_error_band_m": _peak(radius_err) if s["curve_type"] == "circle" else None,
-        "curve_error_band_m": _peak(curve_err),
-        "bank_saturated_s": round(float(saturated.sum(axis=0).max() * log_dt), 9) if saturated.size else 0.0,
-        "max_distance_from_center_m": s["max_distance_from_center_m"],
-        "left_area": s["left_area"],
-        "energy_used_wh": energy,
-    }
-
 
 def _difference(a: dict, b: dict) -> dict:
     """b - a for each metric that is a number in either; None where one of them is missing."""
@@ -117,20 +38,6 @@ def _difference(a: dict, b: dict) -> dict:
             continue
         out[k] = b[k] - a[k] if num(a[k]) and num(b.get(k)) else None
     return out
-
-
-def history_difference(kin: xr.Dataset, six: xr.Dataset) -> dict:
-    """Edge phase-error histories after engage, 6-DOF minus kinematic: max and RMS of the gap (rad)."""
-    engage = float(kin.attrs["engage_s"])
-    n = min(kin.sizes["time"], six.sizes["time"])
-    t = kin.time.values[:n]
-    after = t >= engage - 1e-9
-    # the edge errors are wrapped to (-pi, pi]: two histories either side of +-pi are close, not 2 pi apart
-    d = np.abs(np.angle(np.exp(1j * (kin.edge_error_rad.values[:n] - six.edge_error_rad.values[:n]))))[after]
-    d = d[np.all(np.isfinite(d), axis=1)]
-    if not d.size:
-        return {"phase_error_gap_max_rad": None, "phase_error_gap_rms_rad": None}
-    return {"phase_error_gap_max_rad": float(d.max()), "phase_error_gap_rms_rad": float(np.sqrt(np.mean(d**2)))}
 
 
 def matched_roll_lag(cfg: Config) -> float:
@@ -211,12 +118,12 @@ def overlay_phase_errors(runs):
 
 def overlay_radius(runs):
     return _overlay_series(runs, "radius_cmd_m", "aircraft", lambda x: x, "commanded radius R + u_r (m)",
-                           "commanded radius", next(iter(runs.values())).attrs["circle_radius_m"])
+                           "commanded radius", reference_radius_m(next(iter(runs.values())).attrs))
 
 
 def overlay_bank(runs):
     fig = _overlay_series(runs, "bank_rad", "aircraft", np.degrees, "bank (deg)", "bank angle (dotted: the limit)")
-    limit = _config_of(next(iter(runs.values())))["guidance"]["max_bank_deg"]
+    limit = saved_config(next(iter(runs.values())).attrs)["guidance"]["max_bank_deg"]
     for s in (-1, 1):
         fig.axes[0].axhline(s * limit, color="tab:red", lw=0.8, ls=":")
     return fig

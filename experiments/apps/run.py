@@ -10,21 +10,24 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from experiments.simulation.config import Config, config_to_yaml
+from experiments.analysis.export import export_run
 from experiments.analysis.metrics import summarize
 from experiments.analysis.outputs import write_dataset, write_json, write_text
-from experiments.simulation.runner import STATUS_INTERRUPTED, simulate
+from experiments.runfile import Status
+from experiments.simulation.config import Config, config_to_yaml
+from experiments.simulation.runner import simulate
 
 
 def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = True,
-                   keep_on_interrupt: bool = False) -> dict:
+                   keep_on_interrupt: bool = False, exports: tuple[str, ...] = ()) -> dict:
     """Run `cfg` into `out_dir`; returns the summary.
 
     ``timing`` in the summary (seconds, wall clock): ``setup_s`` (vehicles, formation, schedules),
     ``loop_s`` (the tick loop), ``output_s`` (everything after the loop: dataset, NetCDF, metrics,
     summary, plots), and its parts ``dataset_s``, ``netcdf_s``, ``metrics_s``, ``plots_s``, plus
     ``config_dump_s`` (the resolved config to YAML, once). An interrupted run (keep_on_interrupt)
-    writes its log so far and its summary, and no plots. The summary is written before the plots
+    writes its log so far and its summary, and no plots or exports. ``exports``: formats of
+    ``experiments.analysis.export.EXPORTERS`` written beside the run (RUN_DIR/<name>.<suffix>). The summary is written before the plots
     (so that a failure in them keeps it) and once more after them with the final timing.
     """
     out = Path(out_dir)
@@ -50,11 +53,14 @@ def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = T
         write_json(out / "summary.json", summary)
 
     _finish()
-    if plots and result.status != STATUS_INTERRUPTED:
+    interrupted = result.termination.status is Status.INTERRUPTED
+    if plots and not interrupted:
         t4 = time.perf_counter()
         from experiments.analysis.plots import write_plots  # matplotlib's import is part of the plots' cost
 
         write_plots(result.dataset, out / "plots")
         timing["plots_s"] = time.perf_counter() - t4
         _finish()
+    for name in () if interrupted else exports:  # formats of experiments.analysis.export.EXPORTERS
+        export_run(result.dataset, name, out)
     return summary

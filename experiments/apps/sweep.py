@@ -213,7 +213,7 @@ def completed_row(run_dir: Path, digest: str) -> dict | None:
 
 
 def _write_row(run_dir: Path, digest: str) -> dict:
-    from experiments.apps.compare import study_metrics
+    from experiments.analysis.study import study_metrics
 
     row = {"config_hash": digest, "row_version": ROW_VERSION,
            **study_metrics(read_dataset(run_dir / "timeseries.nc"))}

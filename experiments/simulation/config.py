@@ -20,7 +20,9 @@ from typing import Annotated, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from autopilot.curves import Circle, Ellipse, Racetrack
+from autopilot.curves import CURVES
+from experiments.simulation.vehicles import VEHICLES
+from formation.laws import LAWS
 
 PosFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 NonNegFloat = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
@@ -42,12 +44,24 @@ class ConfigError(Exception):
     """A config that cannot be used; str() is the one line shown to the user."""
 
 
+def check_registered(field: str, name: str, registry, what: str) -> None:
+    """ValueError naming `field` unless `name` is a key of `registry` (with the closest key, if any)."""
+    if name in registry:
+        return
+    close = difflib.get_close_matches(name, list(registry), n=1, cutoff=0.6)
+    hint = f" (did you mean {close[0]}?)" if close else ""
+    raise ValueError(f"{field}: unknown {what} {name!r}{hint}; have: {', '.join(registry)}")
+
+
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
+_SHAPE_KEYS = ("radius_m", "semi_axes_m", "straight_m")  # the trajectory keys of the built-in curves
+
+
 class TrajectoryConfig(_Strict):
-    type: Literal["circle", "ellipse", "racetrack"] = "circle"
+    type: str = "circle"  # a curve of autopilot.curves.CURVES
     center_en_m: Vec2 = (0.0, 0.0)
     # circle: its radius; racetrack: the radius of its half circles; ellipse: not used (semi_axes_m)
     radius_m: PosFloat | None = None
@@ -56,16 +70,21 @@ class TrajectoryConfig(_Strict):
     straight_m: PosFloat | None = None  # racetrack only: length of each straight
     rotation_deg: Finite = 0.0  # ellipse: its a axis, racetrack: its straights; counter-clockwise from east
     direction: Literal["cw", "ccw"] = "ccw"
+    # the keys of a registered curve that has others than radius_m, semi_axes_m and straight_m
+    params: dict[str, Finite] = {}
 
     @model_validator(mode="after")
     def _shape_keys(self):
-        needs = {"circle": ("radius_m",), "ellipse": ("semi_axes_m",), "racetrack": ("radius_m", "straight_m")}
-        for key in needs[self.type]:
-            if getattr(self, key) is None:
+        check_registered("type", self.type, CURVES, "curve")
+        needs = CURVES[self.type].config_keys
+        given = {k: getattr(self, k) for k in _SHAPE_KEYS if getattr(self, k) is not None} | dict(self.params)
+        for key in needs:
+            if key not in given:
                 raise ValueError(f"{key}: required field is missing (type {self.type})")
-        for key in ("radius_m", "semi_axes_m", "straight_m"):
-            if key not in needs[self.type] and getattr(self, key) is not None:
-                raise ValueError(f"{key}: not used by type {self.type} (it takes {', '.join(needs[self.type])})")
+        for key in given:
+            if key not in needs:
+                where = key if key in _SHAPE_KEYS else f"params.{key}"
+                raise ValueError(f"{where}: not used by type {self.type} (it takes {', '.join(needs)})")
         return self
 
     @property
@@ -75,23 +94,18 @@ class TrajectoryConfig(_Strict):
 
     def curve(self):
         """The closed curve (autopilot.curves) in SI units and radians."""
-        rot = math.radians(self.rotation_deg)
-        if self.type == "circle":
-            return Circle(self.center_en_m, self.radius_m)
-        if self.type == "ellipse":
-            return Ellipse(self.center_en_m, *self.semi_axes_m, rot)
-        return Racetrack(self.center_en_m, self.radius_m, self.straight_m, rot)
+        kind = CURVES[self.type]
+        keys = {k: getattr(self, k) if k in _SHAPE_KEYS else self.params[k] for k in kind.config_keys}
+        return kind.from_config(self.center_en_m, math.radians(self.rotation_deg), **keys)
 
     @property
     def reference_radius_m(self) -> float:
         """The circle's radius; for another curve, L / 2 pi (the circle of the same length): the R of R + u_r."""
-        return self.radius_m if self.type == "circle" else self.curve().equivalent_radius_m()
+        return self.curve().equivalent_radius_m()
 
     def smallest_size_m(self) -> float:
         """How far the level set can shrink before the curve degenerates."""
-        if self.type == "ellipse":
-            return min(self.semi_axes_m)
-        return self.radius_m
+        return self.curve().smallest_size_m()
 
 
 class GuidanceConfig(_Strict):
@@ -111,6 +125,7 @@ class FormationConfig(_Strict):
     # distributed: an on-board node per aircraft, behind the radio and the GPS (the paper's system);
     # matrix: u_r = -s k B wrap(B^T theta - z*) from true phases (the fast path and the test oracle)
     mode: Literal["distributed", "matrix"] = "distributed"
+    law: str = "consensus"  # a law of formation.laws.LAWS (consensus: the paper's, eq. 10 signed by the direction)
     engage_s: NonNegFloat = 0.0
     gain_m_per_rad: PosFloat = 10.0
     max_radius_change_m: PosFloat = 6.0
@@ -131,6 +146,7 @@ class FormationConfig(_Strict):
 
     @model_validator(mode="after")
     def _offsets_per_edge(self):
+        check_registered("law", self.law, LAWS, "formation law")
         if self.graph is None:
             return self
         z = self.graph.desired_phase_deg
@@ -346,7 +362,7 @@ class SensorsConfig(_Strict):
 class Config(_Strict):
     name: str = Field(min_length=1)
     seed: Annotated[int, Field(ge=0)] = 0
-    model: Literal["kinematic", "jsbsim"] = "kinematic"
+    model: str = "kinematic"  # a vehicle kind of experiments.simulation.vehicles.VEHICLES
     duration_s: PosFloat
     dt_s: PosFloat = 0.02
     log_dt_s: PosFloat = 0.1
@@ -367,11 +383,9 @@ class Config(_Strict):
 
     @model_validator(mode="after")
     def _cross_checks(self):
-        if self.model == "kinematic":
-            base, label = self.dt_s, f"dt_s ({self.dt_s})"
-        else:  # loops run at the control rate: logging and the formation task fall on its ticks
-            base = 1.0 / self.jsbsim.control_rate_hz
-            label = f"the control period 1/jsbsim.control_rate_hz ({base:g} s)"
+        check_registered("model", self.model, VEHICLES, "vehicle model")
+        # logging and the formation task fall on the model's ticks (the 6-DOF loops' control period)
+        base, label = self.step_s, VEHICLES[self.model].tick_name(self)
         for field, value in (("log_dt_s", self.log_dt_s), ("formation.period_s", self.formation.period_s)):
             ratio = value / base
             if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
@@ -442,9 +456,9 @@ class Config(_Strict):
 
     @property
     def step_s(self) -> float:
-        """The runner's tick: dt_s for the kinematic model; the control period for JSBSim, whose
-        vehicles take fdm_rate_hz / control_rate_hz FDM steps per tick."""
-        return self.dt_s if self.model == "kinematic" else 1.0 / self.jsbsim.control_rate_hz
+        """The runner's tick, as the model sets it (kinematic: dt_s; JSBSim: the control period, whose
+        vehicles take fdm_rate_hz / control_rate_hz FDM steps per tick)."""
+        return VEHICLES[self.model].tick_s(self)
 
     def ticks(self, seconds: float) -> int:
         """Whole number of integration steps in `seconds` (rounded)."""

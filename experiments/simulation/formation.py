@@ -22,30 +22,48 @@ import math
 
 import numpy as np
 
-from autopilot.sensors import Airspeed, Gps, GpsSettings
+from autopilot.sensors import Airspeed, Gps
+from experiments.runfile import steady_window
 from experiments.simulation.config import Config
+from experiments.simulation.streams import Stream, rng_for
 from formation.consensus import RadiusConsensus
+from formation.laws import LAWS, FormationLaw, LawSettings
 from formation.node import FormationNode, NodeSettings, OwnSense
 from formation.radio import BurstSettings, Radio, RadioSettings
 from formation.staleness import expected_age_s, predicted_bias
 
-# named random streams, spawned from the run's seed (3 and 4 are the 6-DOF wing's, experiments.simulation.vehicles)
-STREAM_RADIO, STREAM_GPS, STREAM_CLOCK, STREAM_AIRSPEED = 1, 2, 5, 6
 _STALENESS_MAX_AIRCRAFT = 200  # the predicted bias walks every task of the steady window: small fleets only
 
 
-def rng_for(seed: int, stream: int, *key: int) -> np.random.Generator:
-    """The generator of one source: a stream, and an aircraft id (or a link) where it is per aircraft."""
-    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(stream, *key)))
+def build_law(cfg: Config) -> FormationLaw:
+    """The config's formation law, with k in metres of radius of the equal-length circle."""
+    f = cfg.formation
+    settings = LawSettings(cfg.trajectory.direction_sign, f.gain_m_per_rad * cfg.trajectory.curve().gain_scale(),
+                           f.max_radius_change_m)
+    return LAWS[f.law](settings)
 
 
-def steady_window(cfg: Config) -> tuple[float, float]:
-    """The last third of the time after engage (or after the last rejoin): where the bias is measured."""
+def build_consensus(cfg: Config, law: FormationLaw | None = None) -> RadiusConsensus:
+    """The formation graph in matrix form: the logged edge errors, and the matrix form's law."""
+    f = cfg.formation
+    return RadiusConsensus(
+        cfg.edge_indices(),
+        len(cfg.aircraft),
+        cfg.desired_phase_rad(),
+        f.gain_m_per_rad * cfg.trajectory.curve().gain_scale(),  # k in metres of radius of the equal-length circle
+        f.max_radius_change_m,
+        cfg.trajectory.direction_sign,
+        law=build_law(cfg) if law is None else law,
+    )
+
+
+def steady_reference_s(cfg: Config) -> float:
+    """Engage, or the last rejoin of a leave fault that ends within the run: the steady window's start."""
     t_ref = cfg.formation.engage_s
     for f in cfg.faults:
         if f.kind == "leave" and f.end_s is not None and f.end_s <= cfg.duration_s:
             t_ref = max(t_ref, f.end_s)
-    return t_ref + 2.0 * (cfg.duration_s - t_ref) / 3.0, cfg.duration_s
+    return t_ref
 
 
 class TaskClock:
@@ -58,7 +76,7 @@ class TaskClock:
         self.per = f.period_s / cfg.step_s  # ticks per period (a whole number, checked by the config)
         off, drift = [], []
         for a in cfg.aircraft:
-            u_off, u_drift = rng_for(cfg.seed, STREAM_CLOCK, a.id).random(2)
+            u_off, u_drift = rng_for(cfg.seed, Stream.CLOCK, a.id).random(2)
             off.append(u_off * self.per if f.task_offset == "random" else 0.0)
             drift.append((2.0 * u_drift - 1.0) * f.clock_drift_ppm * 1e-6)
         self.offset_ticks = np.array(off)
@@ -93,6 +111,7 @@ class MatrixFormation:
 
     def __init__(self, cfg: Config, consensus: RadiusConsensus) -> None:
         n = len(cfg.aircraft)
+        self.law = consensus.law
         self.cfg = cfg
         self.consensus = consensus
         self.engage_tick = _engage_tick(cfg)
@@ -127,6 +146,8 @@ class MatrixFormation:
     def staleness(self) -> dict:
         """The matrix form compares true phases at the task instant: no ages, no predicted bias."""
         n_edges = len(self.consensus.tail)
+        if not self.law.predictions_apply:
+            return {"predicted_phase_bias_rad": None, "predicted_phase_bias_note": _not_predicted(self.law)}
         return {"predicted_phase_bias_rad": [0.0] * n_edges, "predicted_phase_bias_note": "matrix form: no ages"}
 
 
@@ -136,6 +157,7 @@ class DistributedFormation:
     def __init__(self, cfg: Config, gps: Gps) -> None:
         f = cfg.formation
         n = len(cfg.aircraft)
+        self.law = build_law(cfg)
         self.cfg = cfg
         self.ids = cfg.ids
         self.index = {a: k for k, a in enumerate(self.ids)}
@@ -156,6 +178,7 @@ class DistributedFormation:
             phase_rate=f.phase_rate,
             phase_quantum_rad=math.radians(f.phase_quantum_deg),
             curve=None if cfg.trajectory.type == "circle" else curve,
+            law=self.law,
         )
         neighbours: dict[int, dict[int, float]] = {a: {} for a in self.ids}
         for (i, j), z in zip(cfg.graph_edges, cfg.desired_phase_rad()):
@@ -163,7 +186,7 @@ class DistributedFormation:
             neighbours[j][i] = -z
         self.nodes = [FormationNode(a, settings, neighbours[a]) for a in self.ids]
         self.clock = TaskClock(cfg)
-        self.airspeed = Airspeed(cfg.sensors.airspeed_noise_mps, [rng_for(cfg.seed, STREAM_AIRSPEED, a) for a in self.ids])
+        self.airspeed = Airspeed(cfg.sensors.airspeed_noise_mps, [rng_for(cfg.seed, Stream.AIRSPEED, a) for a in self.ids])
         net = cfg.network
         self.radio = Radio(
             RadioSettings(
@@ -176,7 +199,7 @@ class DistributedFormation:
             ),
             cfg.step_s,
             cfg.seed,
-            STREAM_RADIO,
+            Stream.RADIO,
         )
         self.gps = gps
         self.u_r = np.zeros(n)
@@ -277,9 +300,11 @@ class DistributedFormation:
         if n > _STALENESS_MAX_AIRCRAFT or not f.enabled:
             return {"predicted_phase_bias_rad": None,
                     "predicted_phase_bias_note": f"not computed (more than {_STALENESS_MAX_AIRCRAFT} aircraft or formation off)"}
+        if not self.law.predictions_apply:
+            return {"predicted_phase_bias_rad": None, "predicted_phase_bias_note": _not_predicted(self.law)}
         dt = cfg.step_s
         n_steps = cfg.ticks(cfg.duration_s)
-        t0, t1 = steady_window(cfg)
+        t0, t1 = steady_window(steady_reference_s(cfg), cfg.duration_s)
         fixes = self.gps.fix_ticks(n_steps)
         published = fixes + self.gps.delay_ticks
 
@@ -332,10 +357,16 @@ class DistributedFormation:
         }
 
 
-def build_gps(cfg: Config) -> Gps:
-    g = cfg.gps
-    return Gps(GpsSettings(g.rate_hz, g.noise_m, g.latency_s, g.velocity_noise_mps), len(cfg.aircraft), cfg.step_s,
-               [rng_for(cfg.seed, STREAM_GPS, a) for a in cfg.ids])
+def _not_predicted(law: FormationLaw) -> str:
+    return f"not predicted: the linear staleness model is of the consensus law, not of {law.name}"
+
+
+def build_formation(cfg: Config, consensus: RadiusConsensus, gps: Gps):
+    """The formation of the config's mode: on-board nodes behind the radio, or the matrix form of
+    `consensus` (the run's graph, ``build_consensus``)."""
+    if cfg.formation.mode == "matrix":
+        return MatrixFormation(cfg, consensus)
+    return DistributedFormation(cfg, gps)
 
 
 def faults_json(cfg: Config) -> str:

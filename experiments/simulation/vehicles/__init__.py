@@ -1,2 +1,13 @@
-from experiments.simulation.vehicles.sixdof import *  # noqa: F401,F403
-from experiments.simulation.vehicles.sixdof import SIXDOF_VARS, WIND_VARS, build_air, build_vehicles, initial_heading  # noqa: F401
+"""The aircraft models a run can fly, behind one interface (``base.Vehicles``), found by config name.
+
+Importing the package registers the built-in kinds: ``kinematic`` (the paper's unicycle model) and
+``jsbsim`` (the 6-DOF wing under its autopilot). A new kind is one file with a class that follows
+``base.Vehicles`` and ``register_vehicle``.
+"""
+
+from experiments.simulation.vehicles.base import VEHICLES, Vehicles, build_air, build_vehicles, register_vehicle
+from experiments.simulation.vehicles.kinematic import KinematicVehicles, initial_heading
+from experiments.simulation.vehicles.sixdof import SIXDOF_VARS, SixDofVehicles
+
+__all__ = ["VEHICLES", "Vehicles", "register_vehicle", "build_vehicles", "build_air", "KinematicVehicles",
+           "SixDofVehicles", "SIXDOF_VARS", "initial_heading"]

@@ -1,0 +1,112 @@
+"""The saved run: the format that the simulation writes and the analysis reads, defined once.
+
+Owns the names, units and long names of the logged variables every vehicle model provides, the run
+status (``Status``, ``Termination``), the steady window of a run, and the readers that keep old files
+legible (``reference_radius_m``: the ``circle_radius_m`` attribute of runs saved before curves had
+their own name). The two rooms above it meet only here: the simulation never imports the analysis,
+the analysis never imports the simulation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+import numpy as np
+import yaml
+
+# name: (units, long name); logged by the runner for every model, time x aircraft
+AIRCRAFT_VARS = {
+    "east_m": ("m", "east position (local ENU)"),
+    "north_m": ("m", "north position (local ENU)"),
+    "up_m": ("m", "altitude above the local origin"),
+    "course_rad": ("rad", "course, ENU angle counter-clockwise from east"),
+    "heading_rad": ("rad", "heading, ENU angle counter-clockwise from east"),
+    "groundspeed_mps": ("m s-1", "ground speed"),
+    "airspeed_mps": ("m s-1", "true airspeed"),
+    "bank_rad": ("rad", "bank angle, positive right wing down"),
+    "bank_cmd_rad": ("rad", "bank-angle command from the GVF"),
+    "radius_cmd_m": ("m", "commanded radius R + u_r (R = L / 2 pi for a curve other than a circle)"),
+    "phase_rad": ("rad", "phase 2 pi s / L, s the arc length counter-clockwise from the curve's origin (a circle's atan2)"),
+    "table_size": ("1", "neighbours heard within the timeout (on-board table rows in use; NaN in matrix mode)"),
+    "away": ("1", "1 while the aircraft has left the formation (leave fault)"),
+}
+# logged by every model too, from its own air (time x aircraft)
+WIND_VARS = {
+    "wind_e_mps": ("m s-1", "total wind at the aircraft (steady + gust), east"),
+    "wind_n_mps": ("m s-1", "total wind at the aircraft (steady + gust), north"),
+    "wind_u_mps": ("m s-1", "total wind at the aircraft (steady + gust), up"),
+}
+EDGE_ERROR = ("rad", "wrap(B^T theta - z*) per edge")
+# variables whose presence means the model holds altitude and airspeed by a loop (the metrics judge it)
+HOLD_VARS = ("alt_sp_m", "airspeed_sp_mps")
+
+
+class Status(str, Enum):
+    """Why a run ended. ``str(Termination)`` is what summary.json's ``status`` says."""
+
+    OK = "ok"
+    INTERRUPTED = "interrupted"  # Ctrl-C in the loop: the log up to it is kept
+    GROUND_STRIKE = "ground strike"
+    BATTERY_EMPTY = "battery empty"
+    DIVERGED = "diverged"  # a non-finite state
+
+
+@dataclass(frozen=True)
+class Termination:
+    status: Status
+    detail: str = ""  # e.g. "aircraft 3 at t=0.10 s"
+
+    def __str__(self) -> str:
+        return self.status.value + (f": {self.detail}" if self.detail else "")
+
+    @property
+    def ok(self) -> bool:
+        return self.status is Status.OK
+
+
+OK = Termination(Status.OK)
+INTERRUPTED = Termination(Status.INTERRUPTED)
+
+
+def status_of(text: str) -> Status:
+    """The Status of a saved run's ``status`` string (files written before the enum carried none)."""
+    head = text.split(":", 1)[0]
+    try:
+        return Status(head)
+    except ValueError:
+        return Status.DIVERGED
+
+
+# --- the steady state of a run: where biases and bands are measured, the same everywhere ---
+
+
+def steady_window(t_ref_s: float, t_end_s: float) -> tuple[float, float]:
+    """The last third of the time after the reference (engage, or the last rejoin after a leave fault):
+    a fixed share of the run, not "after convergence", so that a run which never converges still has a
+    steady state to show."""
+    return t_ref_s + 2.0 * (t_end_s - t_ref_s) / 3.0, t_end_s
+
+
+def in_steady_window(t_s, t_ref_s: float, t_end_s: float):
+    """Mask of the sample times inside the steady window (none when the run ended at the reference)."""
+    t = np.asarray(t_s)
+    if not t_end_s > t_ref_s:
+        return np.zeros(t.shape, dtype=bool)
+    return t >= steady_window(t_ref_s, t_end_s)[0] - 1e-9
+
+
+def reference_radius_m(attrs) -> float:
+    """R of R + u_r: the circle's radius, or L / 2 pi of another curve."""
+    return attrs["reference_radius_m"] if "reference_radius_m" in attrs else attrs["circle_radius_m"]
+
+
+def curve_center_en_m(attrs) -> tuple[float, float]:
+    if "curve_center_e_m" in attrs:
+        return attrs["curve_center_e_m"], attrs["curve_center_n_m"]
+    return attrs["circle_center_e_m"], attrs["circle_center_n_m"]
+
+
+def saved_config(attrs) -> dict:
+    """The resolved config the run was made from, as a plain mapping (its ``config_yaml`` attribute)."""
+    return yaml.safe_load(attrs["config_yaml"])

@@ -1,0 +1,58 @@
+"""The run's log: the variables every model and the run's own model log, their buffers, and the Dataset.
+
+Owns the preallocated time x aircraft buffers (the common variables of ``experiments.runfile`` and the
+vehicle model's ``log_vars``), the per-edge phase errors, one row per logged tick, and the labelled
+dataset built from the rows written (a run that stopped early keeps the rows it has).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from experiments.runfile import AIRCRAFT_VARS, EDGE_ERROR
+
+
+class Recorder:
+    def __init__(self, n_log: int, n_aircraft: int, n_edges: int, vehicle_vars: dict[str, tuple[str, str]], curve,
+                 edge_errors, reference_radius_m: float) -> None:
+        """curve: the run's nominal curve (its phase is logged); edge_errors: phases -> wrap(B^T theta - z*)."""
+        self.vars = {**AIRCRAFT_VARS, **vehicle_vars}
+        self.logs = {name: np.full((n_log, n_aircraft), np.nan) for name in self.vars}
+        self.edge_log = np.full((n_log, n_edges), np.nan)
+        self.curve = curve
+        self.edge_errors = edge_errors
+        self.r_ref = reference_radius_m
+        self.rows = 0  # rows written whole: a row counts once this moved past it
+
+    def record(self, st, bank_cmd_rad, formation, tick: int, extras: dict[str, np.ndarray]) -> None:
+        """One row: the true state, the commands, the formation's view, and the model's own variables."""
+        theta = self.curve.phase_rad(st.east_m, st.north_m)
+        i, row = self.rows, self.logs
+        row["east_m"][i] = st.east_m
+        row["north_m"][i] = st.north_m
+        row["up_m"][i] = st.up_m
+        row["course_rad"][i] = st.course_rad
+        row["heading_rad"][i] = st.heading_rad
+        row["groundspeed_mps"][i] = st.groundspeed_mps
+        row["airspeed_mps"][i] = st.airspeed_mps
+        row["bank_rad"][i] = st.bank_rad
+        row["bank_cmd_rad"][i] = bank_cmd_rad
+        row["radius_cmd_m"][i] = self.r_ref + formation.u_r
+        row["phase_rad"][i] = theta
+        row["table_size"][i] = formation.table_sizes(tick)
+        row["away"][i] = formation.away
+        for name, arr in extras.items():
+            row[name][i] = arr
+        self.edge_log[i] = self.edge_errors(theta)
+        self.rows += 1
+
+    def dataset(self, time_s: np.ndarray, coords: dict, attrs: dict) -> xr.Dataset:
+        """The rows written as one labelled dataset (time x aircraft, time x edge)."""
+        n = self.rows
+        data_vars = {
+            name: (("time", "aircraft"), self.logs[name][:n], {"units": units, "long_name": long})
+            for name, (units, long) in self.vars.items()
+        }
+        data_vars["edge_error_rad"] = (("time", "edge"), self.edge_log[:n], {"units": EDGE_ERROR[0], "long_name": EDGE_ERROR[1]})
+        return xr.Dataset(data_vars, coords={"time": ("time", time_s, {"units": "s"}), **coords}, attrs=attrs)

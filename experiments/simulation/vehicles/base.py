@@ -1,0 +1,83 @@
+"""The vehicle interface: what the run loop asks of an aircraft model, whichever flies.
+
+Owns the ``Vehicles`` contract, the registry ``VEHICLES`` that a config's ``model`` names, and the parts
+every model shares (the run's turbulence field). A vehicle kind is one class and one registration
+(``register_vehicle``): the run loop, guidance, formation, recorder and metrics never branch on the
+model's name.
+"""
+
+from __future__ import annotations
+
+from typing import ClassVar, Protocol
+
+import numpy as np
+
+from experiments.runfile import Termination
+from experiments.simulation.streams import Stream, seed_sequence
+from fdm.records import FleetState
+from fdm.turbulence import FleetAir, milspec_low_altitude
+
+
+class Vehicles(Protocol):
+    """A fleet of aircraft of one model, built from the run's config (``__init__(cfg)``).
+
+    Per tick of the run (``tick_s(cfg)`` seconds) the loop calls ``state()`` (the true ``FleetState``
+    in SI and ENU, for the sensors, the radio and the log: arrays valid until the next step), then
+    ``step(bank_cmd_rad, alt_sp_m, airspeed_sp_mps)`` (arrays over the aircraft, in config order) once.
+    At the log rate it calls ``extras()`` (one array per name of ``log_vars``: name -> (units, long
+    name), the variables this model adds to the common ones of ``experiments.runfile.AIRCRAFT_VARS``)
+    and ``failure()`` (a ``Termination`` when the run must stop: ground strike, empty battery,
+    a non-finite state; None otherwise).
+
+    Class attributes: ``kind`` (the config name), ``log_vars``, ``memory_per_aircraft_bytes`` (what
+    one aircraft's model holds in memory beyond the logs, for the run's memory check).
+    """
+
+    kind: ClassVar[str]
+    log_vars: ClassVar[dict[str, tuple[str, str]]]
+    memory_per_aircraft_bytes: ClassVar[float]
+    n: int
+
+    def __init__(self, cfg) -> None: ...
+
+    @staticmethod
+    def tick_s(cfg) -> float:
+        """The run loop's tick for this model (s)."""
+        ...
+
+    @staticmethod
+    def tick_name(cfg) -> str:
+        """How the config names that tick, for its error messages."""
+        ...
+
+    def state(self) -> FleetState: ...
+
+    def step(self, bank_cmd_rad, alt_sp_m, airspeed_sp_mps) -> None: ...
+
+    def extras(self) -> dict[str, np.ndarray]: ...
+
+    def failure(self) -> Termination | None: ...
+
+
+# config name -> vehicle class; the config's allowed models are these keys
+VEHICLES: dict[str, type[Vehicles]] = {}
+
+
+def register_vehicle(cls: type[Vehicles]) -> type[Vehicles]:
+    """Make `cls` selectable as ``model: <cls.kind>`` (usable as a class decorator)."""
+    VEHICLES[cls.kind] = cls
+    return cls
+
+
+def build_vehicles(cfg) -> Vehicles:
+    return VEHICLES[cfg.model](cfg)
+
+
+def build_air(cfg) -> FleetAir | None:
+    """The shared turbulence field of the run (None without turbulence or with JSBSim's own)."""
+    t = cfg.wind.turbulence
+    if t is None or t.source != "field":
+        return None
+    scales = milspec_low_altitude(t.windspeed_20ft_mps, cfg.turbulence_height_m)
+    return FleetAir(scales, cfg.wind.en_mps, t.correlation, len(cfg.aircraft), seed_sequence(cfg.seed, Stream.AIR),
+                    t.modes)

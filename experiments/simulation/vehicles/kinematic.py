@@ -1,0 +1,98 @@
+"""The kinematic model as a vehicle kind: the paper's unicycle fleet (eq. 1, ``fdm.kinematic``).
+
+It holds altitude and airspeed exactly; with turbulence from the shared field (``fdm.turbulence``) the
+gust enters its wind triangle, and its airspeed takes a change of wind at once and returns to the
+setpoint with ``kinematic.airspeed_tau_s`` (the 6-DOF airspeed hold).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import ClassVar
+
+import numpy as np
+
+from experiments.runfile import WIND_VARS, Termination
+from experiments.simulation.vehicles.base import build_air, register_vehicle
+from fdm.kinematic import KinematicFleet, KinematicParams
+from fdm.records import FleetState
+
+
+def initial_heading(course_rad: float, airspeed_mps: float, wind_en: tuple[float, float]) -> float:
+    """Heading whose wind triangle gives the ground track `course_rad` (course itself if infeasible)."""
+    cross = math.cos(course_rad) * wind_en[1] - math.sin(course_rad) * wind_en[0]
+    if abs(cross) >= airspeed_mps:
+        return course_rad
+    return course_rad - math.asin(cross / airspeed_mps)
+
+
+@register_vehicle
+class KinematicVehicles:
+    """The unicycle fleet of eq. 1, which holds altitude and airspeed exactly; gusts from the shared field."""
+
+    kind: ClassVar[str] = "kinematic"
+    log_vars: ClassVar[dict[str, tuple[str, str]]] = WIND_VARS
+    memory_per_aircraft_bytes: ClassVar[float] = 0.0
+
+    def __init__(self, cfg) -> None:
+        wind = cfg.wind.en_mps
+        ac = cfg.aircraft
+        self.fleet = KinematicFleet(
+            KinematicParams(max_bank_rad=math.radians(cfg.guidance.max_bank_deg), roll_tau_s=cfg.kinematic.roll_tau_s,
+                            wind_en_mps=wind),
+            east_m=[a.east_m for a in ac], north_m=[a.north_m for a in ac], up_m=[a.alt_m for a in ac],
+            heading_rad=[initial_heading(a.heading_rad, a.airspeed_mps, wind) for a in ac],
+            airspeed_mps=[a.airspeed_mps for a in ac],
+        )
+        self.n = self.fleet.n
+        self.dt_s = cfg.dt_s
+        self._steady = wind
+        self._wind = {"wind_e_mps": np.full(self.n, wind[0]), "wind_n_mps": np.full(self.n, wind[1]),
+                      "wind_u_mps": np.zeros(self.n)}
+        self.air = build_air(cfg)
+        self._tick = 0
+        if self.air is not None:
+            self._v_set = self.fleet.airspeed_mps.copy()
+            self._dv = np.zeros(self.n)
+            self._gust_h = None
+            self._lag = math.exp(-self.dt_s / cfg.kinematic.airspeed_tau_s)
+            self._fly_air()
+
+    def _fly_air(self) -> None:
+        """Sample the field at every aircraft and fly it: the gust enters the wind triangle; the
+        air-relative speed takes a change of wind along the heading at once (the aircraft's inertia)
+        and returns to the setpoint with airspeed_tau_s (the airspeed hold). A steady wind changes nothing."""
+        f = self.fleet
+        g = self.air.gust(self._tick * self.dt_s, f.east_m, f.north_m, f.up_m)
+        if self._gust_h is not None:
+            de, dn = g[0] - self._gust_h[0], g[1] - self._gust_h[1]
+            self._dv = self._dv * self._lag - (de * f.heading_e + dn * f.heading_n)
+        self._gust_h = g[:2]
+        w = self._wind
+        w["wind_e_mps"][:] = self._steady[0] + g[0]
+        w["wind_n_mps"][:] = self._steady[1] + g[1]
+        w["wind_u_mps"][:] = g[2]
+        f.set_air(w["wind_e_mps"], w["wind_n_mps"], np.maximum(self._v_set + self._dv, 0.3 * self._v_set))
+
+    @staticmethod
+    def tick_s(cfg) -> float:
+        return cfg.dt_s
+
+    @staticmethod
+    def tick_name(cfg) -> str:
+        return f"dt_s ({cfg.dt_s})"
+
+    def state(self) -> FleetState:
+        return self.fleet.state()
+
+    def step(self, bank_cmd_rad, alt_sp_m, airspeed_sp_mps) -> None:
+        self.fleet.step(bank_cmd_rad, self.dt_s)  # holds altitude and airspeed: perfect hold by construction
+        self._tick += 1
+        if self.air is not None:
+            self._fly_air()
+
+    def extras(self) -> dict[str, np.ndarray]:
+        return self._wind
+
+    def failure(self) -> Termination | None:
+        return None

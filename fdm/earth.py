@@ -1,0 +1,23 @@
+"""The Earth the aircraft fly over: standard gravity and the WGS84 ellipsoid, defined once.
+
+Every module that needs g or the ellipsoid (the flight models, the autopilot's turn geometry, the
+geodetic exports) takes it from here. Pure constants and one helper; no state.
+"""
+
+from __future__ import annotations
+
+import math
+
+G0_MPS2 = 9.80665  # standard gravity (m s-2), as JSBSim and the ISA use it
+
+# WGS84 (NIMA TR8350.2): semi-major axis, flattening, first eccentricity squared
+WGS84_A_M = 6378137.0
+WGS84_F = 1.0 / 298.257223563
+WGS84_E2 = WGS84_F * (2.0 - WGS84_F)
+
+
+def radii_of_curvature(lat_deg: float) -> tuple[float, float]:
+    """Meridian (north-south) and prime-vertical (east-west) radii of curvature at this latitude (m)."""
+    s2 = math.sin(math.radians(lat_deg)) ** 2
+    w = math.sqrt(1.0 - WGS84_E2 * s2)
+    return WGS84_A_M * (1.0 - WGS84_E2) / w**3, WGS84_A_M / w
