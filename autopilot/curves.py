@@ -28,6 +28,8 @@ from typing import ClassVar, NamedTuple, Protocol
 import numpy as np
 from scipy.special import ellipe, ellipeinc
 
+from fdm.earth import wrap_pi
+
 TWO_PI = 2.0 * math.pi
 
 
@@ -103,10 +105,6 @@ class _ClosedCurve:
     def orbital_rate_rps(self, speed_mps):
         """|theta_dot| at the ground speed speed_mps on the nominal curve: 2 pi V / L."""
         return speed_mps * (TWO_PI / self.length_m())
-
-
-def _wrap(a):
-    return (a + math.pi) % TWO_PI - math.pi
 
 
 def _to_local(curve, east_m, north_m):
@@ -282,7 +280,7 @@ class Ellipse(_ClosedCurve):
         xr, yr = _to_local(self, east_m, north_m)
         xf, yf = _ellipse_foot(xr, yr, self.a_m, self.b_m)
         t = np.arctan2(yf / self.b_m, xf / self.a_m)
-        return _wrap(TWO_PI * self._arc(t, self.a_m, self.b_m) / self.length_m())
+        return wrap_pi(TWO_PI * self._arc(t, self.a_m, self.b_m) / self.length_m())
 
     def distance_m(self, east_m, north_m, scale_m=0.0):
         xr, yr = _to_local(self, east_m, north_m)
@@ -371,7 +369,7 @@ class Racetrack(_ClosedCurve):
                 np.where(yr >= 0.0, quarter + (l - xr), quarter + 2.0 * l + math.pi * r + (xr + l)),
             ),
         )
-        return _wrap(TWO_PI * sigma / self.length_m())
+        return wrap_pi(TWO_PI * sigma / self.length_m())
 
     def distance_m(self, east_m, north_m, scale_m=0.0):
         xr, yr = _to_local(self, east_m, north_m)

@@ -128,6 +128,8 @@ class Gps:
         while line and line[0][0] <= tick:
             _, e, n, u, t, ok, ve, vn = line.popleft()
             dt_fix = t - self.fix_time_s[ok]
+            # the course change wrapped to (-pi, pi] (the complex form, not fdm.earth.wrap_pi: its last bit
+            # differs, and the shipped runs' results are pinned to it, tests/test_results_unchanged.py)
             turn = np.angle(np.exp(1j * (np.arctan2(vn[ok], ve[ok]) - np.arctan2(self.vel_n_mps[ok], self.vel_e_mps[ok]))))
             self.course_rate_radps[ok] = np.where(np.isfinite(dt_fix) & (dt_fix > 0), turn / np.where(dt_fix > 0, dt_fix, 1.0), 0.0)
             self.east_m[ok], self.north_m[ok], self.up_m[ok] = e[ok], n[ok], u[ok]

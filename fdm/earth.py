@@ -1,12 +1,16 @@
-"""The Earth the aircraft fly over: standard gravity and the WGS84 ellipsoid, defined once.
+"""The Earth the aircraft fly over and its frame: standard gravity, the WGS84 ellipsoid and the wrap of
+ENU angles, defined once.
 
-Every module that needs g or the ellipsoid (the flight models, the autopilot's turn geometry, the
-geodetic exports) takes it from here. Pure constants and one helper; no state.
+Every module that needs g, the ellipsoid (the flight models, the autopilot's turn geometry, the geodetic
+exports) or the wrap of an angle to [-pi, pi) (phases, courses, phase errors: the curves, the formation
+node and laws, the analysis) takes it from here. Pure constants and functions; no state.
 """
 
 from __future__ import annotations
 
 import math
+
+import numpy as np
 
 G0_MPS2 = 9.80665  # standard gravity (m s-2), as JSBSim and the ISA use it
 
@@ -14,6 +18,11 @@ G0_MPS2 = 9.80665  # standard gravity (m s-2), as JSBSim and the ISA use it
 WGS84_A_M = 6378137.0
 WGS84_F = 1.0 / 298.257223563
 WGS84_E2 = WGS84_F * (2.0 - WGS84_F)
+
+
+def wrap_pi(angle):
+    """Wrap angles (arrays or floats) to [-pi, pi)."""
+    return (np.asarray(angle) + np.pi) % (2.0 * np.pi) - np.pi
 
 
 def radii_of_curvature(lat_deg: float) -> tuple[float, float]:

@@ -2,5 +2,5 @@
 
 Owns the formation laws and their registry (``formation.laws``), the incidence matrix and the matrix
 form (``formation.consensus``), the on-board node (``formation.node``), the radio and the staleness model.
-Never imports ``fdm`` or ``experiments``.
+Never imports ``experiments`` or a flight model: of ``fdm`` it takes only the angle wrap (``fdm.earth``).
 """

@@ -17,10 +17,7 @@ from typing import ClassVar, Protocol
 
 import numpy as np
 
-
-def wrap_pi(angle):
-    """Wrap angles to [-pi, pi) (arrays or floats; the one wrap of the project's phase errors)."""
-    return (np.asarray(angle) + np.pi) % (2.0 * np.pi) - np.pi
+from fdm.earth import wrap_pi
 
 
 @dataclass(frozen=True)

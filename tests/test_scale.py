@@ -190,7 +190,7 @@ def _big_dataset(n, duration=6.0):
 def test_big_fleet_plots_have_no_per_aircraft_legend_and_summarise_the_phase_errors(tmp_path):
     import matplotlib.pyplot as plt
 
-    from experiments import plots
+    from experiments.analysis import plots
 
     ds = _big_dataset(plots.BIG_FLEET + 16)
     fig = plots.plot_trajectories(ds)

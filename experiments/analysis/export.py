@@ -102,11 +102,6 @@ def acmi_text(ds: xr.Dataset) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_acmi(ds: xr.Dataset, path) -> Path:
-    write_text(Path(path), acmi_text(ds))
-    return Path(path)
-
-
 def _curve_coords(ds, origin, n=73) -> str:
     """The target curve as KML coordinates on the ground."""
     e, nn = curve_of(ds).points(n)
@@ -145,11 +140,6 @@ def kml_text(ds: xr.Dataset) -> str:
         "</kml>",
     ]
     return "\n".join(parts) + "\n"
-
-
-def write_kml(ds: xr.Dataset, path) -> Path:
-    write_text(Path(path), kml_text(ds))
-    return Path(path)
 
 
 class Exporter(Protocol):

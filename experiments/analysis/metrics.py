@@ -153,6 +153,85 @@ def curve_errors(ds: xr.Dataset) -> np.ndarray:
     return curve_of(ds).distance_m(ds.east_m.values, ds.north_m.values, shift)
 
 
+def _nanmax(x):
+    return float(np.nanmax(x)) if x.size and np.any(np.isfinite(x)) else None
+
+
+def _edges_by_index(ds: xr.Dataset) -> tuple[list[int], list[tuple[int, int]]]:
+    """Aircraft ids and the edges as index pairs into them."""
+    ids = [int(x) for x in ds.aircraft.values]
+    index = {x: k for k, x in enumerate(ids)}
+    return ids, [(index[int(i)], index[int(j)]) for i, j in zip(ds.edge_tail.values, ds.edge_head.values)]
+
+
+def _predicted_rates(ds: xr.Dataset, edges, n: int, gain_m_per_rad: float):
+    """(predicted rates or None, their note, the modes to fit or None for all, which were computed)."""
+    a = ds.attrs
+    speed = float(np.nanmean(ds.airspeed_mps.values[0]))
+    R = reference_radius_m(a)
+    if len(edges) <= DENSE_RATE_MAX_EDGES:  # every mode, dense
+        pred = predicted_rates(incidence_matrix(edges, n), speed, gain_m_per_rad, R).tolist() if edges else []
+        rate_modes, rates_computed = None, "all"
+    else:  # a big fleet: the slowest modes only, sparse
+        lam, vecs, rates_computed = edge_modes(edges, n)
+        pred = rates_from_eigenvalues(lam, speed, gain_m_per_rad, R).tolist()
+        rate_modes = (lam, vecs)
+    note = None
+    if not int(a.get("law_predictions_apply", 1)):  # the linearisation is of the consensus law
+        pred, note = None, f"not predicted: the linear rates are of the consensus law, not of {a.get('formation_law')}"
+    return pred, note, rate_modes, rates_computed
+
+
+def _time_in_formation(ds: xr.Dataset, edges, away, after, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Per aircraft, the samples it flew in the formation, and those synchronised with its neighbours present."""
+    err_all = ds.edge_error_rad.values
+    incident: list[list[int]] = [[] for _ in range(away.shape[1])]  # edges at each aircraft (O(edges), not O(n edges))
+    for k, (i, j) in enumerate(edges):
+        incident[i].append(k)
+        incident[j].append(k)
+    in_form = after[:, None] & ~away
+    synced = in_form.copy()
+    measured = np.zeros_like(in_form)  # at least one edge to an aircraft present: something to be synchronised with
+    for q, ks in enumerate(incident):
+        for k in ks:
+            i, j = edges[k]
+            both = ~away[:, i] & ~away[:, j] & np.isfinite(err_all[:, k])
+            measured[:, q] |= both
+            synced[:, q] &= ~both | (np.abs(err_all[:, k]) < tol)
+    return in_form, synced & measured
+
+
+def _convergence(ds: xr.Dataset, err, edges, live_edges, t_ref: float, tol: float) -> tuple[float | None, str | None]:
+    """convergence_time_s and, where it is null, why."""
+    status = ds.attrs["status"]
+    if status_of(status) is not Status.OK:
+        return None, f"run stopped early ({status}): no convergence time from a truncated log"
+    if not edges:
+        return None, "no formation graph (one aircraft or formation disabled): nothing to converge"
+    if not live_edges:
+        return None, "no edge among the aircraft present at the end: nothing to converge"
+    conv = convergence_time(ds.time.values, err, t_ref, tol)
+    return conv, None if conv is not None else "the largest edge error is not below the tolerance at the end of the run"
+
+
+def _holds_and_energy(ds: xr.Dataset, ids, after) -> dict:
+    """A model with altitude and airspeed loops: their errors after engage (after capture); with a battery:
+    energy and state of charge per aircraft."""
+    out = {}
+    if all(v in ds for v in HOLD_VARS):
+        alt_err = np.abs(ds.up_m.values - ds.alt_sp_m.values)[after]
+        spd_err = np.abs(ds.airspeed_mps.values - ds.airspeed_sp_mps.values)[after]
+        out["max_altitude_error_m"] = _nanmax(alt_err)
+        out["rms_altitude_error_m"] = float(np.sqrt(np.nanmean(alt_err**2))) if alt_err.size else None
+        out["max_airspeed_error_mps"] = _nanmax(spd_err)
+        out["rms_airspeed_error_mps"] = float(np.sqrt(np.nanmean(spd_err**2))) if spd_err.size else None
+    if "energy_used_j" in ds:
+        energy = ds.energy_used_j.values[-1] / 3600.0
+        out["energy_used_wh"] = {str(ids[q]): float(energy[q]) for q in range(len(ids))}
+        out["final_soc"] = {str(ids[q]): float(ds.soc.values[-1, q]) for q in range(len(ids))}
+    return out
+
+
 def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float) -> dict:
     """The summary.json metrics (SI units) of a saved run.
 
@@ -169,18 +248,8 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     dist = np.hypot(ds.east_m.values - ce, ds.north_m.values - cn)
     dist_area = np.hypot(ds.east_m.values - a["area_center_e_m"], ds.north_m.values - a["area_center_n_m"])
     after = t >= engage - 1e-9
-    speed = float(np.nanmean(ds.airspeed_mps.values[0]))
-    ids = [int(x) for x in ds.aircraft.values]
-    index = {x: k for k, x in enumerate(ids)}
-    edges = [(index[int(i)], index[int(j)]) for i, j in zip(ds.edge_tail.values, ds.edge_head.values)]
-    R = reference_radius_m(a)
-    if len(edges) <= DENSE_RATE_MAX_EDGES:  # every mode, dense
-        pred = predicted_rates(incidence_matrix(edges, len(ids)), speed, gain_m_per_rad, R).tolist() if edges else []
-        rate_modes, rates_computed = None, "all"
-    else:  # a big fleet: the slowest modes only, sparse
-        lam, vecs, rates_computed = edge_modes(edges, len(ids))
-        pred = rates_from_eigenvalues(lam, speed, gain_m_per_rad, R).tolist()
-        rate_modes = (lam, vecs)
+    ids, edges = _edges_by_index(ds)
+    pred, pred_note, rate_modes, rates_computed = _predicted_rates(ds, edges, len(ids), gain_m_per_rad)
     away = _away(ds)
     present = ~away[-1] if t.size else np.ones(len(ids), dtype=bool)
     live_edges = [k for k, (i, j) in enumerate(edges) if present[i] and present[j]]
@@ -188,50 +257,15 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     rejoin = last_rejoin(ds, engage)
     t_ref = engage if rejoin is None else max(engage, rejoin)
     tol = float(a["convergence_tol_rad"])
-
-    # per aircraft: time flying in the formation, and time synchronised with the neighbours present
     log_dt = float(a["log_dt_s"])
-    incident: list[list[int]] = [[] for _ in ids]  # edges at each aircraft, ascending (O(edges), not O(n edges))
-    for k, (i, j) in enumerate(edges):
-        incident[i].append(k)
-        incident[j].append(k)
-    in_form = after[:, None] & ~away
-    synced = in_form.copy()
-    measured = np.zeros_like(in_form)  # at least one edge to an aircraft present: something to be synchronised with
-    for q, ks in enumerate(incident):
-        for k in ks:
-            i, j = edges[k]
-            both = ~away[:, i] & ~away[:, j] & np.isfinite(err_all[:, k])
-            measured[:, q] |= both
-            synced[:, q] &= ~both | (np.abs(err_all[:, k]) < tol)
-    synced &= measured
-
-    conv, note = None, None
-    if status_of(a["status"]) is not Status.OK:
-        note = f"run stopped early ({a['status']}): no convergence time from a truncated log"
-    elif not edges:
-        note = "no formation graph (one aircraft or formation disabled): nothing to converge"
-    elif not live_edges:
-        note = "no edge among the aircraft present at the end: nothing to converge"
-    else:
-        conv = convergence_time(t, err, t_ref, tol)
-        if conv is None:
-            note = "the largest edge error is not below the tolerance at the end of the run"
-    t_end = t[-1] if t.size else t_ref
-    steady = in_steady_window(t, t_ref, t_end)
+    in_form, synced = _time_in_formation(ds, edges, away, after, tol)
+    conv, note = _convergence(ds, err, edges, live_edges, t_ref, tol)
+    steady = in_steady_window(t, t_ref, t[-1] if t.size else t_ref)
     staleness = json.loads(a.get("staleness_json", "{}"))
-
-    def _max(x):
-        return float(np.nanmax(x)) if x.size and np.any(np.isfinite(x)) else None
-
     curve = curve_of(ds)
-    circle = isinstance(curve, Circle)
     length = float(curve.length_m())
     curve_err = np.abs(curve_errors(ds)[-1])[present] if t.size else np.zeros(0)
-
-    predicted_note = None
-    if not int(a.get("law_predictions_apply", 1)):  # the linearisation is of the consensus law
-        pred, predicted_note = None, f"not predicted: the linear rates are of the consensus law, not of {a.get('formation_law')}"
+    final_err = _nanmax(np.abs(err[-1])) if err.shape[1] and t.size else None
     out = {
         "status": a["status"],
         "termination": a.get("termination", status_of(a["status"]).value),
@@ -247,43 +281,32 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         "convergence_reference_s": t_ref,
         "convergence_time_s": conv,
         "convergence_note": note,
-        "final_phase_error_max_rad": _max(np.abs(err[-1])) if err.shape[1] and t.size else None,
+        "final_phase_error_max_rad": final_err,
         "final_phase_error_per_edge_rad": [float(v) for v in err_all[-1]] if t.size else [],
         # a radius error means something on a circle only; final_curve_error_max_m holds for any curve
-        "final_radius_error_max_m": _max(np.abs(dist[-1] - ds.radius_cmd_m.values[-1])[present]) if t.size and circle
-        else None,
+        "final_radius_error_max_m": _nanmax(np.abs(dist[-1] - ds.radius_cmd_m.values[-1])[present])
+        if t.size and isinstance(curve, Circle) else None,
         "curve_type": type(curve).__name__.lower(),
         "curve_length_m": length,
-        "final_curve_error_max_m": _max(curve_err),
+        "final_curve_error_max_m": _nanmax(curve_err),
         # the phase error as arc length along the curve: theta L / 2 pi
-        "final_phase_error_max_m": (_max(np.abs(err[-1])) or 0.0) * length / (2.0 * math.pi)
-        if err.shape[1] and t.size else 0.0,
-        "max_distance_from_center_m": _max(dist[after][:, present[:]] if after.any() else dist[after]),
-        "max_distance_from_area_center_m": _max(dist_area[after]),
+        "final_phase_error_max_m": (final_err or 0.0) * length / (2.0 * math.pi) if err.shape[1] and t.size else 0.0,
+        "max_distance_from_center_m": _nanmax(dist[after][:, present[:]] if after.any() else dist[after]),
+        "max_distance_from_area_center_m": _nanmax(dist_area[after]),
         "left_area": bool(np.any(dist_area[after] > a["area_radius_m"])),
         "min_separation_m": min_separation(ds),
         "predicted_rates": pred,
-        **({"predicted_rates_note": predicted_note} if predicted_note else {}),
+        **({"predicted_rates_note": pred_note} if pred_note else {}),
         "measured_rates": measured_rates(ds, max_radius_change_m, t_ref, rate_modes),
         "rates_computed": rates_computed,
         "time_in_formation_s": {str(ids[q]): round(float(in_form[:, q].sum() * log_dt), 9) for q in range(len(ids))},
         "time_synchronised_s": {str(ids[q]): round(float(synced[:, q].sum() * log_dt), 9) for q in range(len(ids))},
-        # mean edge error over the last third of the time after the reference, beside its prediction
+        # mean edge error over the steady window (the last third after the reference), beside its prediction
         "steady_phase_bias_rad": [_mean_finite(err_all[steady, k]) for k in range(err_all.shape[1])],
         **{k: v for k, v in staleness.items() if k.startswith("predicted_phase_bias")},
         **({"staleness": {k: v for k, v in staleness.items() if not k.startswith("predicted_phase_bias")}}
            if staleness else {}),
     }
     out.update(json.loads(a.get("messages_json", "{}")))
-    if all(v in ds for v in HOLD_VARS):  # a model with altitude and airspeed loops: judged after capture (from engage on)
-        alt_err = np.abs(ds.up_m.values - ds.alt_sp_m.values)[after]
-        spd_err = np.abs(ds.airspeed_mps.values - ds.airspeed_sp_mps.values)[after]
-        out["max_altitude_error_m"] = _max(alt_err)
-        out["rms_altitude_error_m"] = float(np.sqrt(np.nanmean(alt_err**2))) if alt_err.size else None
-        out["max_airspeed_error_mps"] = _max(spd_err)
-        out["rms_airspeed_error_mps"] = float(np.sqrt(np.nanmean(spd_err**2))) if spd_err.size else None
-    if "energy_used_j" in ds:  # a model with a battery: energy per aircraft
-        energy = ds.energy_used_j.values[-1] / 3600.0
-        out["energy_used_wh"] = {str(ids[q]): float(energy[q]) for q in range(len(ids))}
-        out["final_soc"] = {str(ids[q]): float(ds.soc.values[-1, q]) for q in range(len(ids))}
+    out.update(_holds_and_energy(ds, ids, after))
     return _finite_or_none(out)

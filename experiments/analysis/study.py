@@ -14,6 +14,7 @@ import xarray as xr
 
 from experiments.analysis.metrics import convergence_time, curve_errors, summarize
 from experiments.runfile import curve_center_en_m, in_steady_window, saved_config
+from fdm.earth import wrap_pi
 
 # The bank command counts as saturated within this margin of the limit: the GVF clips exactly at the
 # limit, and the margin only absorbs the rounding of degrees -> radians between the config and the GVF.
@@ -93,7 +94,7 @@ def history_difference(kin: xr.Dataset, six: xr.Dataset) -> dict:
     t = kin.time.values[:n]
     after = t >= engage - 1e-9
     # the edge errors are wrapped to (-pi, pi]: two histories either side of +-pi are close, not 2 pi apart
-    d = np.abs(np.angle(np.exp(1j * (kin.edge_error_rad.values[:n] - six.edge_error_rad.values[:n]))))[after]
+    d = np.abs(wrap_pi(kin.edge_error_rad.values[:n] - six.edge_error_rad.values[:n]))[after]
     d = d[np.all(np.isfinite(d), axis=1)]
     if not d.size:
         return {"phase_error_gap_max_rad": None, "phase_error_gap_rms_rad": None}
