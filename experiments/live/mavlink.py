@@ -1,0 +1,331 @@
+"""MAVLink to ground stations: the fleet as one MAVLink system per aircraft over UDP.
+
+Owns the mapping of the log to MAVLink messages (HEARTBEAT, GLOBAL_POSITION_INT, ATTITUDE, VFR_HUD,
+SYS_STATUS, BATTERY_STATUS, NAMED_VALUE_FLOAT), their rates in simulated time and a packer that
+encodes one message type for every aircraft at once. The message definitions (ids, CRC extras, field
+order and types) are pymavlink's (its MAVLink 1 "common" dialect); the packing is vectorised over
+the fleet with NumPy because pymavlink's per-message encoder costs ~10 us a message, several times
+what a 100-aircraft kinematic run spends on a frame. The tests check the bytes against pymavlink's
+own encoder and decode everything with pymavlink's parser.
+
+MAVLink 1 framing (every message used here has an id below 256): fixed-length frames, so a
+message type packs as one array for the whole fleet. Several frames share a UDP datagram (up to
+DATAGRAM_BYTES); MAVLink is a byte stream and ground stations parse datagrams as such.
+
+Units at this edge are MAVLink's: degE7, mm, cm/s, rad (attitude, NED yaw), cdeg, mV, cA, %.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import socket
+import sys
+
+import numpy as np
+from pymavlink.dialects.v10 import common as mav
+
+from experiments.export import enu_to_geodetic
+from experiments.live import meta as M
+from experiments.live.spec import MAVLINK_HOST, MAVLINK_PORT
+
+DATAGRAM_BYTES = 1400  # below the 1500-byte Ethernet MTU with IP and UDP headers
+STX_V1 = 0xFE
+COMPONENT_ID = 1
+BASE_MODE = (mav.MAV_MODE_FLAG_SAFETY_ARMED | mav.MAV_MODE_FLAG_STABILIZE_ENABLED
+             | mav.MAV_MODE_FLAG_GUIDED_ENABLED | mav.MAV_MODE_FLAG_AUTO_ENABLED)
+_CODES = {"b": "i1", "B": "u1", "h": "<i2", "H": "<u2", "i": "<i4", "I": "<u4", "q": "<i8", "Q": "<u8",
+          "f": "<f4", "d": "<f8"}
+
+
+def _crc_tables() -> tuple[np.ndarray, np.ndarray]:
+    """CRC-16/MCRF4XX (MAVLink's X.25) one byte at a time (T1) and two bytes at a time (T2):
+    for a 16-bit reflected CRC, two steps depend on crc ^ (b0 | b1 << 8) only."""
+    t1 = np.zeros(256, dtype=np.uint32)
+    for b in range(256):
+        tmp = b & 0xFF
+        tmp = (tmp ^ (tmp << 4)) & 0xFF
+        t1[b] = ((tmp << 8) ^ (tmp << 3) ^ (tmp >> 4)) & 0xFFFF
+    w = np.arange(65536, dtype=np.uint32)
+    a = t1[w & 0xFF]
+    t2 = (a >> 8) ^ t1[((w >> 8) ^ a) & 0xFF]
+    return t1, t2.astype(np.uint32)
+
+
+_T1, _T2 = _crc_tables()
+
+
+def x25_rows(data: np.ndarray) -> np.ndarray:
+    """CRC-16/MCRF4XX of each row of a (n, m) uint8 array (initial 0xFFFF)."""
+    n, m = data.shape
+    crc = np.full(n, 0xFFFF, dtype=np.uint32)
+    even = m - (m % 2)
+    words = data[:, 0:even:2].astype(np.uint32) | (data[:, 1:even:2].astype(np.uint32) << 8)
+    for j in range(words.shape[1]):
+        crc = _T2[crc ^ words[:, j]]
+    if m % 2:
+        crc = (crc >> 8) ^ _T1[(crc ^ data[:, -1]) & 0xFF]
+    return crc.astype(np.uint16)
+
+
+def payload_dtype(cls) -> np.dtype:
+    """The packed little-endian payload of a pymavlink message class, as a NumPy dtype (wire order)."""
+    fmt = cls.unpacker.format
+    tokens = re.findall(r"(\d*)([a-zA-Z])", fmt.lstrip("<"))
+    if len(tokens) != len(cls.ordered_fieldnames):
+        raise ValueError(f"{cls.msgname}: cannot map {fmt} onto {cls.ordered_fieldnames}")
+    fields = []
+    for name, (count, code) in zip(cls.ordered_fieldnames, tokens):
+        if code == "s":
+            fields.append((name, f"S{count or 1}"))
+        elif count:
+            fields.append((name, _CODES[code], (int(count),)))
+        else:
+            fields.append((name, _CODES[code]))
+    return np.dtype(fields)
+
+
+class FleetPacker:
+    """MAVLink 1 frames of one message type for many systems at once."""
+
+    def __init__(self, cls):
+        self.cls = cls
+        self.payload = payload_dtype(cls)
+        self.plen = self.payload.itemsize
+        if cls.id > 255 or self.plen > 255:
+            raise ValueError(f"{cls.msgname} does not fit MAVLink 1")
+        self.frame = np.dtype([("stx", "u1"), ("len", "u1"), ("seq", "u1"), ("sys", "u1"), ("comp", "u1"),
+                               ("msgid", "u1"), ("p", self.payload), ("ck", "<u2")])
+        self.size = self.frame.itemsize
+
+    def pack(self, sysid: np.ndarray, seq: np.ndarray, fields: dict) -> np.ndarray:
+        """(n,) frames as a structured array; fields: payload field -> value or array over systems."""
+        n = len(sysid)
+        f = np.zeros(n, dtype=self.frame)
+        f["stx"], f["len"], f["seq"], f["sys"], f["comp"], f["msgid"] = STX_V1, self.plen, seq, sysid, COMPONENT_ID, self.cls.id
+        p = f["p"]
+        for k, v in fields.items():
+            p[k] = v
+        raw = f.view(np.uint8).reshape(n, self.size)
+        body = np.empty((n, 5 + self.plen + 1), dtype=np.uint8)
+        body[:, :-1] = raw[:, 1:6 + self.plen]
+        body[:, -1] = self.cls.crc_extra
+        f["ck"] = x25_rows(body)
+        return f
+
+
+def _clip_int(x, lo, hi, dtype):
+    return np.clip(np.nan_to_num(np.rint(x), nan=0.0), lo, hi).astype(dtype)
+
+
+def _wrap_pi(a):
+    return (np.asarray(a) + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def system_ids(ids: list[int], out=None) -> np.ndarray:
+    """One MAVLink system id per aircraft: the aircraft ids when they are all 1-255, else 1..n in
+    order (said in one line); more than 255 aircraft do not fit MAVLink's system ids."""
+    if all(1 <= i <= 255 for i in ids) and len(set(ids)) == len(ids):
+        return np.asarray(ids, dtype=np.uint8)
+    if len(ids) > 255:
+        raise ValueError(f"--live mavlink: {len(ids)} aircraft, but MAVLink has only 255 system ids")
+    print(f"live: mavlink system ids 1-{len(ids)} stand for aircraft ids {ids[0]}..{ids[-1]} in order "
+          "(MAVLink system ids are 1-255)", file=out or sys.stderr, flush=True)
+    return np.arange(1, len(ids) + 1, dtype=np.uint8)
+
+
+class _Schedule:
+    """Due times k / rate of simulated time: fires at the first frame at or after each."""
+
+    def __init__(self, rate_hz: float):
+        self.period = 1.0 / rate_hz
+        self.next = -math.inf
+
+    def due(self, t_s: float) -> bool:
+        if t_s + 1e-9 < self.next:
+            return False
+        self.next = (math.floor(t_s / self.period + 1e-9) + 1) * self.period
+        return True
+
+
+class MavlinkOutput:
+    """A LiveOutput sending MAVLink 1 over UDP to host:port, one system (component 1) per aircraft.
+
+    Rates in simulated time: HEARTBEAT, SYS_STATUS and BATTERY_STATUS (6-DOF pack only) at 1 Hz;
+    GLOBAL_POSITION_INT, ATTITUDE and VFR_HUD at rate_hz (every logged frame if the log is slower);
+    NAMED_VALUE_FLOAT at formation_rate_hz: "u_r" (radius_cmd_m - the reference radius, m) and
+    "dphi_<id>" (phase error to neighbour <id>, rad) per aircraft.
+    """
+
+    def __init__(self, host: str = MAVLINK_HOST, port: int = MAVLINK_PORT, rate_hz: float = 10.0,
+                 formation_rate_hz: float = 2.0, out=None):
+        self.addr = (host, int(port))
+        self.rate_hz, self.formation_rate_hz = float(rate_hz), float(formation_rate_hz)
+        self._out = out
+        self._sock: socket.socket | None = None
+        self.messages_sent = 0
+        self.datagrams_sent = 0
+        self.datagrams_dropped = 0
+        self._p = {name: FleetPacker(cls) for name, cls in {
+            "HEARTBEAT": mav.MAVLink_heartbeat_message, "GLOBAL_POSITION_INT": mav.MAVLink_global_position_int_message,
+            "ATTITUDE": mav.MAVLink_attitude_message, "VFR_HUD": mav.MAVLink_vfr_hud_message,
+            "SYS_STATUS": mav.MAVLink_sys_status_message, "BATTERY_STATUS": mav.MAVLink_battery_status_message,
+            "NAMED_VALUE_FLOAT": mav.MAVLink_named_value_float_message}.items()}
+
+    def open(self, meta: dict) -> None:
+        self.origin = M.origin(meta)
+        ids, edges = M.ids_and_edges(meta)
+        self.n = len(ids)
+        self.sysid = system_ids(ids, self._out)
+        self._seq = np.zeros(self.n, dtype=np.uint8)
+        self.r_ref = float(meta.get("circle_radius_m", np.nan))
+        # neighbour blocks: block j holds the j-th neighbour of every aircraft that has one
+        nbrs = M.neighbours(ids, edges)
+        self._nvf = []
+        for j in range(max((len(x) for x in nbrs), default=0)):
+            rows = [k for k in range(self.n) if len(nbrs[k]) > j]
+            self._nvf.append((np.asarray(rows, dtype=np.intp),
+                              np.asarray([nbrs[k][j][0] for k in rows], dtype=np.intp),
+                              np.asarray([nbrs[k][j][2] for k in rows]),
+                              np.asarray([f"dphi_{nbrs[k][j][1]}"[:10].encode() for k in rows], dtype="S10")))
+        self._hb, self._pos, self._form = _Schedule(1.0), _Schedule(self.rate_hz), _Schedule(self.formation_rate_hz)
+        self._prev = None
+        family = socket.AF_INET6 if ":" in self.addr[0] else socket.AF_INET
+        self._sock = socket.socket(family, socket.SOCK_DGRAM)
+        self._sock.setblocking(False)
+        self._all = np.arange(self.n)
+
+    def _next_seq(self, rows) -> np.ndarray:
+        s = self._seq[rows].copy()
+        self._seq[rows] += 1  # uint8: wraps at 256 as MAVLink's sequence does
+        return s
+
+    def _batch(self, name: str, rows, fields: dict) -> np.ndarray:
+        return self._p[name].pack(self.sysid[rows], self._next_seq(rows), fields)
+
+    def frame(self, t_s: float, rows: dict[str, np.ndarray], edge_error_rad: np.ndarray) -> None:
+        hb, pos, form = self._hb.due(t_s), self._pos.due(t_s), self._form.due(t_s)
+        if not (hb or pos or form):
+            self._remember(t_s, rows)
+            return
+        batches = []
+        all_ = self._all
+        ms = np.uint32(int(round(t_s * 1000.0)) & 0xFFFFFFFF)
+        if hb:
+            batches.append(self._batch("HEARTBEAT", all_, {
+                "type": mav.MAV_TYPE_FIXED_WING, "autopilot": mav.MAV_AUTOPILOT_PPZ, "base_mode": BASE_MODE,
+                "custom_mode": 0, "system_status": mav.MAV_STATE_ACTIVE, "mavlink_version": 3}))
+            if "voltage_v" in rows:
+                batches += self._battery(rows)
+        if pos:
+            batches += self._position(t_s, ms, rows)
+        if form:
+            u_r = rows["radius_cmd_m"] - self.r_ref if "radius_cmd_m" in rows else np.full(self.n, np.nan)
+            batches.append(self._batch("NAMED_VALUE_FLOAT", all_, {"time_boot_ms": ms, "name": b"u_r", "value": u_r}))
+            err = np.asarray(edge_error_rad, dtype=float)
+            for rows_j, edge_j, sign_j, names_j in self._nvf:
+                batches.append(self._batch("NAMED_VALUE_FLOAT", rows_j, {
+                    "time_boot_ms": ms, "name": names_j, "value": err[edge_j] * sign_j}))
+        self._remember(t_s, rows)
+        self._send(batches)
+
+    def _remember(self, t_s, rows) -> None:
+        pitch = rows.get("pitch_rad")
+        self._prev = (t_s, rows["up_m"].copy(), rows["bank_rad"].copy(), None if pitch is None else pitch.copy(),
+                      rows.get("yaw_rad", rows["heading_rad"]).copy())
+
+    def _rates(self, t_s, rows):
+        """Climb (m/s) and roll, pitch, yaw rates (rad/s, NED yaw) from the previous logged frame."""
+        z = np.zeros(self.n)
+        if self._prev is None or t_s <= self._prev[0]:
+            return z, z, z, z
+        t0, up0, bank0, pitch0, yaw0 = self._prev
+        dt = t_s - t0
+        pitch = rows.get("pitch_rad")
+        yaw = rows.get("yaw_rad", rows["heading_rad"])
+        pr = z if pitch is None or pitch0 is None else (pitch - pitch0) / dt
+        return (rows["up_m"] - up0) / dt, (rows["bank_rad"] - bank0) / dt, pr, -_wrap_pi(yaw - yaw0) / dt
+
+    def _position(self, t_s, ms, rows):
+        all_ = self._all
+        lat, lon, alt = enu_to_geodetic(rows["east_m"], rows["north_m"], rows["up_m"], self.origin)
+        gs = rows["groundspeed_mps"]
+        crs = rows["course_rad"]
+        yaw_enu = rows.get("yaw_rad", rows["heading_rad"])
+        yaw_ned = _wrap_pi(0.5 * math.pi - yaw_enu)
+        hdg_deg = np.mod(np.degrees(yaw_ned), 360.0)
+        climb, p_rate, q_rate, r_rate = self._rates(t_s, rows)
+        pitch = rows.get("pitch_rad", np.zeros(self.n))
+        out = [
+            self._batch("GLOBAL_POSITION_INT", all_, {
+                "time_boot_ms": ms, "lat": _clip_int(lat * 1e7, -900000000, 900000000, np.int32),
+                "lon": _clip_int(lon * 1e7, -1800000000, 1800000000, np.int32),
+                "alt": _clip_int(alt * 1e3, -2**31, 2**31 - 1, np.int32),
+                "relative_alt": _clip_int(rows["up_m"] * 1e3, -2**31, 2**31 - 1, np.int32),
+                "vx": _clip_int(gs * np.sin(crs) * 100.0, -32768, 32767, np.int16),
+                "vy": _clip_int(gs * np.cos(crs) * 100.0, -32768, 32767, np.int16),
+                "vz": _clip_int(-climb * 100.0, -32768, 32767, np.int16),
+                "hdg": _clip_int(hdg_deg * 100.0, 0, 35999, np.uint16)}),
+            self._batch("ATTITUDE", all_, {
+                "time_boot_ms": ms, "roll": rows["bank_rad"], "pitch": pitch, "yaw": yaw_ned,
+                "rollspeed": p_rate, "pitchspeed": q_rate, "yawspeed": r_rate}),
+            self._batch("VFR_HUD", all_, {
+                "airspeed": rows["airspeed_mps"], "groundspeed": gs, "alt": alt, "climb": climb,
+                "heading": _clip_int(hdg_deg, 0, 359, np.int16),
+                "throttle": _clip_int(rows["throttle"] * 100.0, 0, 100, np.uint16) if "throttle" in rows else 0}),
+        ]
+        return out
+
+    def _battery(self, rows):
+        all_ = self._all
+        v = rows["voltage_v"]
+        i = rows.get("current_a", np.full(self.n, np.nan))
+        soc = rows.get("soc", np.full(self.n, np.nan))
+        mv = _clip_int(v * 1e3, 0, 65534, np.uint16)
+        ca = np.where(np.isfinite(i), _clip_int(i * 100.0, -32767, 32767, np.int16), -1).astype(np.int16)
+        pct = np.where(np.isfinite(soc), _clip_int(soc * 100.0, 0, 100, np.int8), -1).astype(np.int8)
+        cells = np.full((self.n, 10), 65535, dtype=np.uint16)
+        cells[:, 0] = mv  # the pack's voltage in cell 0: the cells are not modelled one by one
+        energy = rows.get("energy_used_j")
+        present = mav.MAV_SYS_STATUS_SENSOR_BATTERY
+        return [
+            self._batch("SYS_STATUS", all_, {
+                "onboard_control_sensors_present": present, "onboard_control_sensors_enabled": present,
+                "onboard_control_sensors_health": present, "voltage_battery": mv, "current_battery": ca,
+                "battery_remaining": pct}),
+            self._batch("BATTERY_STATUS", all_, {
+                "id": 0, "battery_function": mav.MAV_BATTERY_FUNCTION_ALL, "type": mav.MAV_BATTERY_TYPE_LIPO,
+                "temperature": 32767, "voltages": cells, "current_battery": ca, "current_consumed": -1,
+                "energy_consumed": -1 if energy is None else _clip_int(energy / 100.0, -1, 2**31 - 1, np.int32),
+                "battery_remaining": pct}),
+        ]
+
+    def _send(self, batches) -> None:
+        """The frame's messages in as few datagrams as fit DATAGRAM_BYTES, split between messages."""
+        cur = bytearray()
+        for f in batches:
+            size = f.dtype.itemsize
+            data = memoryview(f.tobytes())
+            self.messages_sent += len(f)
+            while data:
+                room = (DATAGRAM_BYTES - len(cur)) // size * size
+                if room == 0:
+                    self._sendto(cur)
+                    cur = bytearray()
+                    continue
+                cur += data[:room]
+                data = data[room:]
+        if cur:
+            self._sendto(cur)
+
+    def _sendto(self, data) -> None:
+        try:
+            self._sock.sendto(data, self.addr)
+            self.datagrams_sent += 1
+        except OSError:  # a full socket buffer, nobody there, no route: drop it, never wait
+            self.datagrams_dropped += 1
+
+    def close(self) -> None:
+        if self._sock is not None:
+            self._sock.close()
+            self._sock = None

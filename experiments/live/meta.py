@@ -1,0 +1,67 @@
+"""What the live outputs read from a run's metadata: origin, curve, ids, edges, roles.
+
+Reuses the exports' geodetic origin and the metrics' curve (both read the dataset attrs only, so the
+metadata dict stands in for a dataset here).
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+from experiments.export import origin_of
+from experiments.metrics import curve_of
+
+ROLE_COLOURS = {"tail": "Blue", "head": "Red", "relay": "Green", "free": "Grey"}
+
+
+def _as_dataset(meta: dict):
+    return SimpleNamespace(attrs=meta)
+
+
+def origin(meta: dict) -> tuple[float, float, float]:
+    """(lat_deg, lon_deg, alt_m) of the ENU origin: meta["origin"] if given, else the saved config's."""
+    o = meta.get("origin")
+    if isinstance(o, (tuple, list)) and len(o) == 3:
+        return float(o[0]), float(o[1]), float(o[2])
+    if isinstance(o, dict):
+        return float(o.get("lat_deg", 43.5649)), float(o.get("lon_deg", 1.4816)), float(o.get("alt_m", 150.0))
+    if "config_yaml" in meta:
+        return origin_of(_as_dataset(meta))
+    return 43.5649, 1.4816, 150.0  # the config default (experiments.config.OriginConfig)
+
+
+def curve(meta: dict):
+    """The run's nominal curve, or None when the metadata has neither curve_json nor circle_* attrs."""
+    try:
+        return curve_of(_as_dataset(meta))
+    except KeyError:
+        return None
+
+
+def ids_and_edges(meta: dict) -> tuple[list[int], list[tuple[int, int]]]:
+    ids = [int(i) for i in meta["aircraft_ids"]]
+    edges = [(int(a), int(b)) for a, b in meta.get("edges", [])]
+    return ids, edges
+
+
+def roles(ids: list[int], edges: list[tuple[int, int]]) -> list[str]:
+    """Each aircraft's place in the graph: only a tail of its edges, only a head, both (relay), none (free)."""
+    tails = {a for a, _ in edges}
+    heads = {b for _, b in edges}
+    out = []
+    for i in ids:
+        out.append("relay" if i in tails and i in heads else "tail" if i in tails else "head" if i in heads else "free")
+    return out
+
+
+def neighbours(ids: list[int], edges: list[tuple[int, int]]) -> list[list[tuple[int, int, float]]]:
+    """Per aircraft: (edge index, neighbour id, sign) with sign * edge_error the phase error of this
+    aircraft to that neighbour (edge errors are wrap(theta_tail - theta_head - z*): +1 at the tail)."""
+    index = {i: k for k, i in enumerate(ids)}
+    out: list[list[tuple[int, int, float]]] = [[] for _ in ids]
+    for e, (a, b) in enumerate(edges):
+        if a in index:
+            out[index[a]].append((e, b, 1.0))
+        if b in index:
+            out[index[b]].append((e, a, -1.0))
+    return out

@@ -1,0 +1,53 @@
+"""Replay a saved run (timeseries.nc) to live outputs, paced like the run itself.
+
+Owns the mapping of a dataset to the live interface: the metadata (the dataset attrs plus the
+aircraft ids and the edges by id) and one row per logged time (every variable over the aircraft).
+"""
+
+from __future__ import annotations
+
+import contextlib
+
+import numpy as np
+import xarray as xr
+
+from experiments.live.pacing import Pacer
+
+
+def meta_of(ds: xr.Dataset) -> dict:
+    """What LiveOutput.open() receives for a saved run."""
+    meta = dict(ds.attrs)
+    meta["aircraft_ids"] = [int(i) for i in ds.aircraft.values]
+    if "edge_tail" in ds.coords:
+        meta["edges"] = [(int(a), int(b)) for a, b in zip(ds.edge_tail.values, ds.edge_head.values)]
+    else:
+        meta["edges"] = []
+    return meta
+
+
+def row_variables(ds: xr.Dataset) -> list[str]:
+    return [name for name, v in ds.data_vars.items() if v.dims == ("time", "aircraft")]
+
+
+def replay(ds: xr.Dataset, outputs, speed: float = 1.0, pacer: Pacer | None = None) -> Pacer:
+    """Stream every logged row of `ds` to each output (opened first, closed at the end, also on an
+    error or Ctrl-C); returns the pacer (its max_lag_s says how far behind the stream ever was)."""
+    outputs = list(outputs)
+    pacer = pacer or Pacer(speed)
+    names = row_variables(ds)
+    cols = {name: np.asarray(ds[name].values, dtype=float) for name in names}
+    n_edges = ds.sizes.get("edge", 0)
+    edge_err = np.asarray(ds.edge_error_rad.values, dtype=float) if "edge_error_rad" in ds else np.zeros((ds.sizes["time"], 0))
+    if edge_err.shape[1] != n_edges:
+        edge_err = np.zeros((ds.sizes["time"], n_edges))
+    meta = meta_of(ds)
+    with contextlib.ExitStack() as stack:
+        for out in outputs:
+            out.open(meta)
+            stack.callback(out.close)
+        for i, t_s in enumerate(ds.time.values):
+            rows = {name: c[i] for name, c in cols.items()}
+            pacer.wait(float(t_s))
+            for out in outputs:
+                out.frame(float(t_s), rows, edge_err[i])
+    return pacer

@@ -1,0 +1,443 @@
+"""Tacview real-time telemetry: the run as a live ACMI 2.1 text stream over TCP.
+
+Owns the server side of the protocol (the program hosts, Tacview connects): the handshake
+(XtraLib.Stream.0 / Tacview.RealTimeTelemetry.0 / host name, NUL-terminated, answered by the client
+with its own name and a password hash), then ACMI 2.1 text: the header with the reference time and
+longitude/latitude, `#t` frames, one line per aircraft. Also a small client of the same protocol
+(TacviewClient) that reads a stream back, for tests and pictures.
+
+Serving never blocks the run: the sockets are non-blocking and are served at each frame (accept,
+read handshakes, send what the kernel takes); each client has its own backlog and one that stops
+reading is dropped once the backlog passes a limit. A client may connect at any time: it gets the
+header, the objects and the last frame, then the frames that follow. No client connected costs
+almost nothing (the frame text is only formatted when someone is there to read it).
+
+Units at this edge: degrees for longitude/latitude offsets and attitude (roll positive right wing
+down, pitch nose up, yaw compass), metres for altitude (above mean sea level, the origin's altitude
+plus up_m) and the commanded radius, degrees for phase errors.
+"""
+
+from __future__ import annotations
+
+import errno
+import re
+import selectors
+import socket
+import sys
+import time
+
+import numpy as np
+
+from experiments.export import REFERENCE_TIME, compass_deg, enu_to_geodetic
+from experiments.live import meta as M
+from experiments.live.spec import TACVIEW_HOST, TACVIEW_PORT
+
+LOW_LEVEL = "XtraLib.Stream.0"
+HIGH_LEVEL = "Tacview.RealTimeTelemetry.0"
+CURVE_POINTS = 48  # waypoints of the static curve object
+_FIRST_AIRCRAFT = 0x101  # Tacview ids are hexadecimal; 0 is the global object
+_FIRST_WAYPOINT = 0x10001
+
+
+def host_handshake(host_name: str) -> bytes:
+    return f"{LOW_LEVEL}\n{HIGH_LEVEL}\n{host_name}\n\0".encode()
+
+
+def client_handshake(client_name: str, password_hash: str = "0") -> bytes:
+    return f"{LOW_LEVEL}\n{HIGH_LEVEL}\n{client_name}\n{password_hash}\0".encode()
+
+
+def object_id(k: int) -> str:
+    return format(_FIRST_AIRCRAFT + k, "x")
+
+
+class _Client:
+    __slots__ = ("sock", "addr", "inbuf", "outbuf", "live", "name")
+
+    def __init__(self, sock, addr):
+        self.sock, self.addr = sock, addr
+        self.inbuf = bytearray()
+        self.outbuf = bytearray()
+        self.live = False
+        self.name = ""
+
+
+class TacviewOutput:
+    """A LiveOutput serving Tacview's real-time telemetry protocol on host:port (TCP).
+
+    wait_for_clients: open() waits (up to wait_timeout_s) until that many clients have done the
+    handshake, so that a viewer started first sees the run from its first frame. The server accepts
+    any password hash (it has no password). `port` is the bound port after open() (useful with 0).
+    """
+
+    def __init__(self, host: str = TACVIEW_HOST, port: int = TACVIEW_PORT, wait_for_clients: int = 0,
+                 wait_timeout_s: float = 30.0, host_name: str = "dcfsim", max_backlog_bytes: int = 32 << 20,
+                 flush_timeout_s: float = 5.0, out=None):
+        self.host, self.port = host, int(port)
+        self.wait_for_clients, self.wait_timeout_s = int(wait_for_clients), float(wait_timeout_s)
+        self.host_name = host_name
+        self.max_backlog_bytes = int(max_backlog_bytes)
+        self.flush_timeout_s = float(flush_timeout_s)
+        self._out = out
+        self._server: socket.socket | None = None
+        self._sel: selectors.BaseSelector | None = None
+        self._clients: dict[int, _Client] = {}
+        self._last: tuple | None = None  # (t_s, values) of the latest frame
+        self._started = False
+        self.frames_sent = 0
+        self.clients_served = 0
+        self.clients_dropped = 0
+
+    # ---- the ACMI text --------------------------------------------------------------------------
+    def _prepare(self, meta: dict) -> None:
+        self.origin = M.origin(meta)
+        lat0, lon0, alt0 = self.origin
+        self.ids, edges = M.ids_and_edges(meta)
+        self.n = len(self.ids)
+        roles = M.roles(self.ids, edges)
+        nbrs = M.neighbours(self.ids, edges)
+        name = meta.get("name", "dcfsim run")
+        model = meta.get("model", "")
+        head = [
+            "FileType=text/acmi/tacview",
+            "FileVersion=2.1",
+            f"0,ReferenceTime={REFERENCE_TIME.strftime('%Y-%m-%dT%H:%M:%SZ')}",
+            f"0,ReferenceLongitude={lon0:.7f}",
+            f"0,ReferenceLatitude={lat0:.7f}",
+            f"0,Title={_escape(f'{name} ({model})' if model else str(name))}",
+            "0,DataSource=dcfsim (live)",
+            f"0,Comments={_escape(f'local ENU around {lat0:.6f} N {lon0:.6f} E {alt0:.1f} m; flat-earth conversion')}",
+        ]
+        self._header = "\n".join(head) + "\n"
+        # objects: the aircraft (static properties once per client) and the curve as chained waypoints
+        decl = []
+        for k, (i, role) in enumerate(zip(self.ids, roles)):
+            decl.append(f"{object_id(k)},Name=wing15,Type=Air+FixedWing,Pilot=aircraft {i},"
+                        f"Group={role},Color={M.ROLE_COLOURS[role]}")
+        c = M.curve(meta)
+        if c is not None:
+            e, nn = c.points(CURVE_POINTS + 1)
+            lat, lon, _ = enu_to_geodetic(e[:-1], nn[:-1], np.zeros(CURVE_POINTS), self.origin)
+            for p in range(CURVE_POINTS):
+                nxt = format(_FIRST_WAYPOINT + (p + 1) % CURVE_POINTS, "x")
+                decl.append(f"{format(_FIRST_WAYPOINT + p, 'x')},T={lon[p] - lon0:.8f}|{lat[p] - lat0:.8f}|{alt0:.2f},"
+                            f"Type=Navaid+Static+Waypoint,Name=curve {p},Next={nxt},Color=Yellow")
+        self._decl = "\n".join(decl) + "\n"
+        # one frame: a fixed template filled by one % with every value of the frame, in order
+        parts, order = [], []
+        n = self.n
+        for k in range(n):
+            parts.append(f"{object_id(k)},T=%.8f|%.8f|%.2f|%.1f|%.1f|%.1f,RadiusCommand=%.2f")
+            order.extend(k * 7 + j for j in range(7))
+            for e_idx, other, _ in nbrs[k]:
+                parts.append(f",PhaseErrorTo{other}=%.2f")
+        self._template = "\n".join(parts).replace("\n,", ",") + "\n"
+        self._n_edge_terms = sum(len(x) for x in nbrs)
+        # values: 7 per aircraft then the signed incident edge errors; the template reads them aircraft by aircraft
+        flat, j = [], 7 * n
+        for k in range(n):
+            flat.extend(range(7 * k, 7 * k + 7))
+            flat.extend(range(j, j + len(nbrs[k])))
+            j += len(nbrs[k])
+        self._order = np.asarray(flat, dtype=np.intp)
+        self._edge_idx = np.asarray([e for x in nbrs for e, _, _ in x], dtype=np.intp)
+        self._edge_sign = np.asarray([s for x in nbrs for _, _, s in x], dtype=float)
+        self._nbrs = nbrs
+
+    def _values(self, rows: dict[str, np.ndarray], edge_error_rad) -> np.ndarray:
+        lat0, lon0, _ = self.origin
+        lat, lon, alt = enu_to_geodetic(rows["east_m"], rows["north_m"], rows["up_m"], self.origin)
+        pitch = rows.get("pitch_rad")
+        yaw = rows.get("yaw_rad", rows.get("heading_rad"))
+        base = np.empty((self.n, 7))
+        base[:, 0] = lon - lon0
+        base[:, 1] = lat - lat0
+        base[:, 2] = alt
+        base[:, 3] = np.degrees(rows["bank_rad"])
+        base[:, 4] = 0.0 if pitch is None else np.degrees(pitch)
+        base[:, 5] = compass_deg(yaw)
+        base[:, 6] = rows["radius_cmd_m"] if "radius_cmd_m" in rows else np.nan
+        err = np.degrees(np.asarray(edge_error_rad, dtype=float)[self._edge_idx] * self._edge_sign) \
+            if self._n_edge_terms else np.empty(0)
+        return np.concatenate([base.ravel(), err])[self._order]
+
+    def _frame_text(self, t_s: float, v: np.ndarray) -> str:
+        head = f"#{t_s:.2f}\n"
+        if np.isfinite(v).all():
+            return head + self._template % tuple(v.tolist())
+        return head + self._frame_text_partial(v)
+
+    def _frame_text_partial(self, v: np.ndarray) -> str:
+        """A frame with non-finite values: an aircraft without a position is left out, a missing
+        property is omitted (Tacview keeps its last value)."""
+        lines, j = [], 0
+        for k in range(self.n):
+            a = v[j:j + 7]
+            edges = v[j + 7:j + 7 + len(self._nbrs[k])]
+            j += 7 + len(self._nbrs[k])
+            if not np.isfinite(a[:3]).all():
+                continue
+            att = [f"{x:.1f}" if np.isfinite(x) else "" for x in a[3:6]]
+            s = f"{object_id(k)},T={a[0]:.8f}|{a[1]:.8f}|{a[2]:.2f}|{'|'.join(att)}"
+            if np.isfinite(a[6]):
+                s += f",RadiusCommand={a[6]:.2f}"
+            for (_, other, _), x in zip(self._nbrs[k], edges):
+                if np.isfinite(x):
+                    s += f",PhaseErrorTo{other}={x:.2f}"
+            lines.append(s)
+        return "\n".join(lines) + ("\n" if lines else "")
+
+    # ---- serving --------------------------------------------------------------------------------
+    def open(self, meta: dict) -> None:
+        self._prepare(meta)
+        family = socket.AF_INET6 if ":" in self.host else socket.AF_INET
+        srv = socket.socket(family, socket.SOCK_STREAM)
+        srv.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            srv.bind((self.host, self.port))
+        except OSError as err:
+            srv.close()
+            raise ValueError(f"--live tacview:{self.port}: cannot listen on {self.host}:{self.port} "
+                             f"({'in use' if err.errno == errno.EADDRINUSE else err.strerror})") from None
+        srv.listen(16)
+        srv.setblocking(False)
+        self._server = srv
+        self.port = srv.getsockname()[1]
+        self._sel = selectors.DefaultSelector()
+        self._sel.register(srv, selectors.EVENT_READ, None)
+        if self.wait_for_clients > 0:
+            end = time.monotonic() + self.wait_timeout_s
+            while self._live_count() < self.wait_for_clients and time.monotonic() < end:
+                self._serve(timeout=0.05)
+
+    def _live_count(self) -> int:
+        return sum(c.live for c in self._clients.values())
+
+    def _serve(self, timeout: float = 0.0) -> None:
+        """Accept, read, send: whatever the sockets allow now (or within `timeout`)."""
+        for key, ev in self._sel.select(timeout):
+            if key.data is None:
+                self._accept()
+                continue
+            c = key.data
+            if ev & selectors.EVENT_READ:
+                self._read(c)
+            if ev & selectors.EVENT_WRITE and c.sock.fileno() in self._clients:
+                self._send(c)
+
+    def _accept(self) -> None:
+        while True:
+            try:
+                sock, addr = self._server.accept()
+            except (BlockingIOError, InterruptedError):
+                return
+            except OSError:
+                return
+            sock.setblocking(False)
+            sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+            c = _Client(sock, addr)
+            self._clients[sock.fileno()] = c
+            self._sel.register(sock, selectors.EVENT_READ, c)
+            self._queue(c, host_handshake(self.host_name))
+
+    def _read(self, c: _Client) -> None:
+        try:
+            data = c.sock.recv(65536)
+        except (BlockingIOError, InterruptedError):
+            return
+        except OSError:
+            data = b""
+        if not data:
+            self._drop(c)
+            return
+        if c.live:
+            return  # Tacview may talk after the handshake; the stream is one way
+        c.inbuf += data
+        if b"\0" not in c.inbuf:
+            if len(c.inbuf) > 4096:
+                self._drop(c)
+            return
+        hand = c.inbuf[:c.inbuf.index(b"\0")].decode("utf-8", "replace").split("\n")
+        if len(hand) < 3 or hand[0] != LOW_LEVEL or hand[1] != HIGH_LEVEL:
+            self._drop(c)  # not Tacview's protocol: a clean close, as the protocol asks
+            return
+        c.name = hand[2]
+        c.live = True
+        c.inbuf.clear()
+        self.clients_served += 1
+        # a client joining: the header, the objects and the latest frame, then the frames that follow
+        intro = self._header
+        if self._last is not None:
+            t_s, v = self._last
+            intro += f"#{t_s:.2f}\n" + self._decl + self._frame_text(t_s, v)[len(f"#{t_s:.2f}\n"):]
+        self._queue(c, intro.encode())
+
+    def _queue(self, c: _Client, data: bytes) -> None:
+        c.outbuf += data
+        if len(c.outbuf) > self.max_backlog_bytes:
+            self.clients_dropped += 1
+            print(f"live: tacview client {c.name or c.addr} dropped: {len(c.outbuf) >> 20} MiB unread",
+                  file=self._out or sys.stderr, flush=True)
+            self._drop(c)
+            return
+        self._send(c)
+
+    def _send(self, c: _Client) -> None:
+        while c.outbuf:
+            try:
+                sent = c.sock.send(c.outbuf)
+            except (BlockingIOError, InterruptedError):
+                break
+            except OSError:
+                self._drop(c)  # the client went away: the run goes on
+                return
+            del c.outbuf[:sent]
+        want = selectors.EVENT_READ | (selectors.EVENT_WRITE if c.outbuf else 0)
+        try:
+            if self._sel.get_key(c.sock).events != want:
+                self._sel.modify(c.sock, want, c)
+        except (KeyError, ValueError):
+            pass
+
+    def _drop(self, c: _Client) -> None:
+        fd = c.sock.fileno()
+        if self._clients.pop(fd, None) is None:
+            return
+        try:
+            self._sel.unregister(c.sock)
+        except (KeyError, ValueError):
+            pass
+        try:
+            c.sock.close()
+        except OSError:
+            pass
+
+    def frame(self, t_s: float, rows: dict[str, np.ndarray], edge_error_rad: np.ndarray) -> None:
+        self._serve()
+        v = self._values(rows, edge_error_rad)
+        self._last = (float(t_s), v)
+        live = [c for c in self._clients.values() if c.live]
+        if not live:
+            return
+        text = self._frame_text(t_s, v)
+        if not self._started:  # the clients from the start get the objects with the first frame
+            head, _, body = text.partition("\n")
+            text = head + "\n" + self._decl + body
+        self._started = True
+        data = text.encode()
+        for c in live:
+            if c.sock.fileno() in self._clients:
+                self._queue(c, data)
+        self.frames_sent += 1
+
+    def close(self) -> None:
+        if self._server is None:
+            return
+        end = time.monotonic() + self.flush_timeout_s
+        while any(c.outbuf for c in self._clients.values()) and time.monotonic() < end:
+            self._serve(timeout=0.05)
+        for c in list(self._clients.values()):
+            try:
+                c.sock.shutdown(socket.SHUT_RDWR)
+            except OSError:
+                pass
+            self._drop(c)
+        self._sel.unregister(self._server)
+        self._server.close()
+        self._sel.close()
+        self._server = None
+
+    @property
+    def clients(self) -> int:
+        """Clients past the handshake now."""
+        return self._live_count()
+
+
+def _escape(text: str) -> str:
+    return text.replace("\\", "\\\\").replace(",", "\\,").replace("\n", "\\\n")
+
+
+_SPLIT = re.compile(r"(?<!\\),")
+
+
+class TacviewClient:
+    """A minimal reader of Tacview's real-time telemetry: connects, does the handshake, then parses
+    the ACMI text into frames. frames: list of (t_s, {object id: {property: value}}) with T split into
+    floats (empty fields None); objects: every object's accumulated properties; header: global lines."""
+
+    def __init__(self, host: str, port: int, name: str = "dcfsim reader", timeout_s: float = 10.0):
+        self.sock = socket.create_connection((host, port), timeout=timeout_s)
+        buf = bytearray()
+        while b"\0" not in buf:
+            chunk = self.sock.recv(4096)
+            if not chunk:
+                raise ConnectionError("tacview host closed the connection during the handshake")
+            buf += chunk
+        hand, _, rest = bytes(buf).partition(b"\0")
+        self.host_handshake = hand.decode().split("\n")
+        if self.host_handshake[:2] != [LOW_LEVEL, HIGH_LEVEL]:
+            raise ConnectionError(f"not a Tacview real-time host: {self.host_handshake[:2]}")
+        self.sock.sendall(client_handshake(name))
+        self._pending = rest.decode()
+        self.header: list[str] = []
+        self.globals: dict[str, str] = {}
+        self.objects: dict[str, dict] = {}
+        self.frames: list[tuple[float, dict[str, dict]]] = []
+        self._t: float | None = None
+        self._partial = ""
+
+    def read(self, until_closed: bool = True, timeout_s: float = 30.0, stop=None) -> None:
+        """Read and parse until the host closes (or `stop()` is true, or the timeout)."""
+        end = time.monotonic() + timeout_s
+        self.sock.settimeout(0.2)
+        self._feed(self._pending)
+        self._pending = ""
+        while time.monotonic() < end:
+            if stop is not None and stop():
+                break
+            try:
+                chunk = self.sock.recv(1 << 16)
+            except socket.timeout:
+                continue
+            if not chunk:
+                break
+            self._feed(chunk.decode())
+        self._feed("\n")
+
+    def close(self) -> None:
+        self.sock.close()
+
+    def _feed(self, text: str) -> None:
+        text = self._partial + text
+        lines = text.split("\n")
+        self._partial = lines.pop()
+        for line in lines:
+            self._line(line)
+
+    def _line(self, line: str) -> None:
+        if not line:
+            return
+        if line.startswith("#"):
+            self._t = float(line[1:])
+            self.frames.append((self._t, {}))
+            return
+        if line.startswith("FileType=") or line.startswith("FileVersion="):
+            self.header.append(line)
+            return
+        if line.startswith("-"):
+            self.objects.pop(line[1:], None)
+            return
+        oid, *props = _SPLIT.split(line)
+        if oid == "0":
+            for p in props:
+                k, _, v = p.partition("=")
+                self.globals[k] = v.replace("\\,", ",")
+            self.header.append(line)
+            return
+        d: dict = {}
+        for p in props:
+            k, _, v = p.partition("=")
+            d[k] = [float(x) if x else None for x in v.split("|")] if k == "T" else v.replace("\\,", ",")
+        self.objects.setdefault(oid, {}).update(d)
+        if self.frames:
+            self.frames[-1][1].setdefault(oid, {}).update(d)
