@@ -399,6 +399,8 @@ class TacviewClient:
                 chunk = self.sock.recv(1 << 16)
             except socket.timeout:
                 continue
+            except OSError:  # closed under us, or reset by the host
+                break
             if not chunk:
                 break
             self._feed(chunk.decode())
