@@ -24,6 +24,7 @@ import sys
 
 import numpy as np
 from pymavlink.dialects.v10 import common as mav
+from pymavlink.generator.mavcrc import x25crc
 
 from experiments.export import enu_to_geodetic
 from experiments.live import meta as M
@@ -38,34 +39,40 @@ _CODES = {"b": "i1", "B": "u1", "h": "<i2", "H": "<u2", "i": "<i4", "I": "<u4", 
           "f": "<f4", "d": "<f8"}
 
 
-def _crc_tables() -> tuple[np.ndarray, np.ndarray]:
-    """CRC-16/MCRF4XX (MAVLink's X.25) one byte at a time (T1) and two bytes at a time (T2):
-    for a 16-bit reflected CRC, two steps depend on crc ^ (b0 | b1 << 8) only."""
-    t1 = np.zeros(256, dtype=np.uint32)
-    for b in range(256):
-        tmp = b & 0xFF
-        tmp = (tmp ^ (tmp << 4)) & 0xFF
-        t1[b] = ((tmp << 8) ^ (tmp << 3) ^ (tmp >> 4)) & 0xFFFF
-    w = np.arange(65536, dtype=np.uint32)
-    a = t1[w & 0xFF]
-    t2 = (a >> 8) ^ t1[((w >> 8) ^ a) & 0xFF]
-    return t1, t2.astype(np.uint32)
+def _x25(data: bytes) -> int:
+    """CRC-16/MCRF4XX (MAVLink's X.25 checksum), pymavlink's implementation."""
+    return x25crc(data).crc
 
 
-_T1, _T2 = _crc_tables()
+class _AffineCrc:
+    """The MAVLink checksum of fixed-length rows in two array operations. The CRC is affine over
+    GF(2): crc(x) = crc(0) ^ XOR over byte positions j of L_j(x_j), L_j the linear contribution of
+    byte value x_j at position j. One 256-entry table per position (built once from pymavlink's
+    own CRC) turns a fleet's checksums into a gather and an XOR reduction, instead of a loop over
+    bytes."""
+
+    def __init__(self, m: int, crc_extra: int):
+        tail = bytes([crc_extra])
+        self.c0 = _x25(bytes(m) + tail)
+        values = np.arange(256)
+        table = np.zeros((m, 256), dtype=np.uint16)
+        for j in range(m):  # L_j is linear: a byte's contribution is the XOR of its bits'
+            for b in range(8):
+                msg = bytearray(m)
+                msg[j] = 1 << b
+                col = _x25(bytes(msg) + tail) ^ self.c0
+                table[j] ^= np.where((values >> b) & 1, col, 0).astype(np.uint16)
+        self.flat = table.ravel()
+        self.offset = np.arange(m, dtype=np.intp) * 256
+
+    def __call__(self, body: np.ndarray) -> np.ndarray:
+        return np.bitwise_xor.reduce(self.flat[body + self.offset], axis=1) ^ np.uint16(self.c0)
 
 
 def x25_rows(data: np.ndarray) -> np.ndarray:
-    """CRC-16/MCRF4XX of each row of a (n, m) uint8 array (initial 0xFFFF)."""
-    n, m = data.shape
-    crc = np.full(n, 0xFFFF, dtype=np.uint32)
-    even = m - (m % 2)
-    words = data[:, 0:even:2].astype(np.uint32) | (data[:, 1:even:2].astype(np.uint32) << 8)
-    for j in range(words.shape[1]):
-        crc = _T2[crc ^ words[:, j]]
-    if m % 2:
-        crc = (crc >> 8) ^ _T1[(crc ^ data[:, -1]) & 0xFF]
-    return crc.astype(np.uint16)
+    """MAVLink checksum of each row of a (n, m) uint8 array, the last byte of each row being the
+    message's CRC extra (for tests and one-offs; FleetPacker keeps its affine map)."""
+    return np.array([_x25(bytes(r)) for r in data], dtype=np.uint16)
 
 
 def payload_dtype(cls) -> np.dtype:
@@ -97,6 +104,7 @@ class FleetPacker:
         self.frame = np.dtype([("stx", "u1"), ("len", "u1"), ("seq", "u1"), ("sys", "u1"), ("comp", "u1"),
                                ("msgid", "u1"), ("p", self.payload), ("ck", "<u2")])
         self.size = self.frame.itemsize
+        self._crc = _AffineCrc(5 + self.plen, cls.crc_extra)
 
     def pack(self, sysid: np.ndarray, seq: np.ndarray, fields: dict) -> np.ndarray:
         """(n,) frames as a structured array; fields: payload field -> value or array over systems."""
@@ -107,15 +115,15 @@ class FleetPacker:
         for k, v in fields.items():
             p[k] = v
         raw = f.view(np.uint8).reshape(n, self.size)
-        body = np.empty((n, 5 + self.plen + 1), dtype=np.uint8)
-        body[:, :-1] = raw[:, 1:6 + self.plen]
-        body[:, -1] = self.cls.crc_extra
-        f["ck"] = x25_rows(body)
+        f["ck"] = self._crc(raw[:, 1:6 + self.plen])  # len .. payload; the CRC extra is in the map
         return f
 
 
 def _clip_int(x, lo, hi, dtype):
-    return np.clip(np.nan_to_num(np.rint(x), nan=0.0), lo, hi).astype(dtype)
+    """Rounded, clipped to the field's range, NaN as 0 (np.clip keeps NaN; the cast would not)."""
+    v = np.clip(np.rint(x), lo, hi)
+    v[np.isnan(v)] = 0.0
+    return v.astype(dtype)
 
 
 def _wrap_pi(a):
