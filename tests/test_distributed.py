@@ -144,11 +144,14 @@ def test_node_stops_using_its_own_phase_once_its_fix_is_too_old():
 
 
 def test_formation_modules_import_no_model_or_runner():
+    """The formation sees no flight model, no autopilot and no runner: of fdm it may take only the
+    Earth's constants and the angle wrap (fdm.earth)."""
     for f in (REPO / "formation").glob("*.py"):
         tree = ast.parse(f.read_text())
-        mods = {n.module.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module}
-        mods |= {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
-        assert not mods & {"fdm", "experiments", "autopilot"}, f.name
+        mods = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module}
+        mods |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+        bad = {m for m in mods if m.split(".")[0] in {"fdm", "experiments", "autopilot"} and m != "fdm.earth"}
+        assert not bad, (f.name, bad)
 
 
 # --- the radio ---------------------------------------------------------------------------------

@@ -36,12 +36,45 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     run.add_argument("--export", dest="exports", action="append", default=[], metavar="FORMAT",
                      help="also write the run in this format beside it (acmi, kml, or a registered one); repeatable")
+    _live_arguments(run)
     rep = sub.add_parser("aircraft-report", help="trim, performance, endurance and modes of the JSBSim wing")
     rep.add_argument("--model", default="wing15", help="JSBSim model name under aircraft/")
     rep.add_argument("--out", type=Path, required=True, help="output folder")
     rep.add_argument("--quiet", action="store_true")
+    rp = sub.add_parser("replay", help="stream a saved run (its timeseries.nc) to live outputs, paced in real time")
+    rp.add_argument("run_dir", type=Path)
+    _live_arguments(rp, required=True)
     _study_parsers(sub)
     return p
+
+
+def _live_arguments(parser, required: bool = False) -> None:
+    parser.add_argument("--live", dest="live", action="append", default=[], metavar="SPEC", required=required,
+                        help="stream the run as it flies: tacview[:PORT] (Tacview real-time telemetry, a TCP server;"
+                             " default port 42674) or mavlink[:udp:HOST:PORT] (default udp 127.0.0.1:14550); repeatable")
+    parser.add_argument("--speed", type=float, default=None, metavar="X",
+                        help="with --live: 1 is wall-clock pace (the default), larger is faster, 0 as fast as possible")
+
+
+def _live_outputs(args):
+    """The Paced live outputs of --live/--speed, or None after one error line (2); () without --live."""
+    if not args.live:
+        if args.speed is not None:
+            print("dcfsim: error: --speed: paces the live outputs, and there is no --live", file=sys.stderr)
+            return None
+        return ()
+    speed = 1.0 if args.speed is None else args.speed
+    if not (speed >= 0.0 and speed < float("inf")):
+        print(f"dcfsim: error: --speed: expected a number >= 0, got {args.speed}", file=sys.stderr)
+        return None
+    from experiments.analysis.live import Paced, parse_live_spec
+
+    try:
+        specs = [parse_live_spec(text) for text in args.live]
+    except ValueError as err:
+        print(f"dcfsim: error: {err}", file=sys.stderr)
+        return None
+    return (Paced([spec() for spec in specs], speed),)
 
 
 def _study_parsers(sub) -> None:
@@ -130,11 +163,14 @@ def cmd_run(args) -> int:
     cfg = _load_config(args)
     if cfg is None:
         return EXIT_BAD_INPUT
+    live = _live_outputs(args)
+    if live is None:
+        return EXIT_BAD_INPUT
     from experiments.apps.run import run_experiment
     from experiments.runfile import Status
 
     summary = run_experiment(cfg, args.out, progress=not args.quiet and sys.stderr.isatty(), plots=not args.no_plots,
-                             keep_on_interrupt=True, exports=tuple(args.exports))
+                             keep_on_interrupt=True, exports=tuple(args.exports), observers=live)
     if summary["status"] == Status.INTERRUPTED.value:
         print(f"dcfsim: interrupted at t={summary['duration_s']:g} s; log and summary so far -> {args.out}",
               file=sys.stderr)
@@ -265,7 +301,24 @@ def cmd_export(args) -> int:
     return EXIT_OK
 
 
-_STUDY_COMMANDS = {"compare": cmd_compare, "sweep": cmd_sweep, "plot": cmd_plot, "export": cmd_export}
+def cmd_replay(args) -> int:
+    ds = _saved_run(args.run_dir)
+    if ds is None:
+        return EXIT_BAD_INPUT
+    live = _live_outputs(args)
+    if live is None:
+        return EXIT_BAD_INPUT
+    from experiments.analysis.live import replay
+
+    (paced,) = live
+    pacer = replay(ds, paced.outputs, pacer=paced.pacer)
+    sim_s, wall_s = pacer.elapsed()
+    print(f"{ds.attrs['name']}: {sim_s:g} s of flight streamed in {wall_s:.1f} s to {', '.join(args.live)}")
+    return EXIT_OK
+
+
+_STUDY_COMMANDS = {"compare": cmd_compare, "sweep": cmd_sweep, "plot": cmd_plot, "export": cmd_export,
+                   "replay": cmd_replay}
 
 
 def main(argv=None) -> int:

@@ -19,7 +19,7 @@ from experiments.simulation.runner import simulate
 
 
 def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = True,
-                   keep_on_interrupt: bool = False, exports: tuple[str, ...] = ()) -> dict:
+                   keep_on_interrupt: bool = False, exports: tuple[str, ...] = (), observers=()) -> dict:
     """Run `cfg` into `out_dir`; returns the summary.
 
     ``timing`` in the summary (seconds, wall clock): ``setup_s`` (vehicles, formation, schedules),
@@ -27,7 +27,8 @@ def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = T
     summary, plots), and its parts ``dataset_s``, ``netcdf_s``, ``metrics_s``, ``plots_s``, plus
     ``config_dump_s`` (the resolved config to YAML, once). An interrupted run (keep_on_interrupt)
     writes its log so far and its summary, and no plots or exports. ``exports``: formats of
-    ``experiments.analysis.export.EXPORTERS`` written beside the run (RUN_DIR/<name>.<suffix>). The summary is written before the plots
+    ``experiments.analysis.export.EXPORTERS`` written beside the run (RUN_DIR/<name>.<suffix>).
+    ``observers``: live outputs told of every logged row (``experiments.simulation.recorder.RowObserver``). The summary is written before the plots
     (so that a failure in them keeps it) and once more after them with the final timing.
     """
     out = Path(out_dir)
@@ -36,7 +37,8 @@ def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = T
     config_yaml = config_to_yaml(cfg)
     write_text(out / "config.yaml", config_yaml)
     t_dump = time.perf_counter() - t0
-    result = simulate(cfg, progress=progress, keep_on_interrupt=keep_on_interrupt, config_yaml=config_yaml)
+    result = simulate(cfg, progress=progress, keep_on_interrupt=keep_on_interrupt, config_yaml=config_yaml,
+                      observers=observers)
     t1 = time.perf_counter()
     write_dataset(out / "timeseries.nc", result.dataset)
     t2 = time.perf_counter()

@@ -7,17 +7,35 @@ dataset built from the rows written (a run that stopped early keeps the rows it 
 
 from __future__ import annotations
 
+from typing import Protocol
+
 import numpy as np
 import xarray as xr
 
 from experiments.runfile import AIRCRAFT_VARS, EDGE_ERROR
 
 
+class RowObserver(Protocol):
+    """Something that watches the log as it is written (a live stream): ``open(meta)`` before the first row
+    (the run's dataset attributes, with ``aircraft_ids`` and ``edges`` by id), ``frame(t_s, rows,
+    edge_error_rad)`` after each row (rows[name]: the row of every time x aircraft variable, read-only
+    views), ``close()`` at the end, however the run ends. It must never change what it is given."""
+
+    def open(self, meta: dict) -> None: ...
+
+    def frame(self, t_s: float, rows: dict[str, np.ndarray], edge_error_rad: np.ndarray) -> None: ...
+
+    def close(self) -> None: ...
+
+
 class Recorder:
     def __init__(self, n_log: int, n_aircraft: int, n_edges: int, vehicle_vars: dict[str, tuple[str, str]], curve,
-                 edge_errors, reference_radius_m: float) -> None:
-        """curve: the run's nominal curve (its phase is logged); edge_errors: phases -> wrap(B^T theta - z*)."""
+                 edge_errors, reference_radius_m: float, step_s: float = 0.0, observers=()) -> None:
+        """curve: the run's nominal curve (its phase is logged); edge_errors: phases -> wrap(B^T theta - z*);
+        observers: RowObserver's told of each row (tick * step_s its time)."""
         self.vars = {**AIRCRAFT_VARS, **vehicle_vars}
+        self.observers = list(observers)
+        self.step_s = step_s
         self.logs = {name: np.full((n_log, n_aircraft), np.nan) for name in self.vars}
         self.edge_log = np.full((n_log, n_edges), np.nan)
         self.curve = curve
@@ -46,6 +64,11 @@ class Recorder:
             row[name][i] = arr
         self.edge_log[i] = self.edge_errors(theta)
         self.rows += 1
+        if self.observers:
+            t_s = float(np.round(tick * self.step_s, 9))  # as the dataset's time coordinate
+            rows = {name: log[i] for name, log in self.logs.items()}
+            for obs in self.observers:
+                obs.frame(t_s, rows, self.edge_log[i])
 
     def dataset(self, time_s: np.ndarray, coords: dict, attrs: dict) -> xr.Dataset:
         """The rows written as one labelled dataset (time x aircraft, time x edge)."""

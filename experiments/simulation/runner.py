@@ -71,7 +71,7 @@ class Run:
     airspeed_sp_mps: np.ndarray
 
 
-def build_run(cfg: Config) -> Run:
+def build_run(cfg: Config, observers=()) -> Run:
     vehicles = build_vehicles(cfg)
     curve = cfg.trajectory.curve()
     consensus = build_consensus(cfg)
@@ -82,7 +82,7 @@ def build_run(cfg: Config) -> Run:
     is_guidance = np.zeros(n_steps + 1, dtype=bool)
     is_guidance[schedule(1.0 / cfg.guidance.rate_hz, cfg.step_s, n_steps)] = True
     recorder = Recorder(n_steps // log_every + 1, vehicles.n, len(consensus.tail), VEHICLES[cfg.model].log_vars,
-                        curve, consensus.edge_errors, cfg.trajectory.reference_radius_m)
+                        curve, consensus.edge_errors, cfg.trajectory.reference_radius_m, cfg.step_s, observers)
     return Run(cfg, vehicles, consensus, gps, formation, Guidance(cfg, curve, build_navigator(cfg, gps)), recorder,
                n_steps, log_every, is_guidance, needs_gps(cfg), np.array([a.alt_m for a in cfg.aircraft]),
                np.array([a.airspeed_mps for a in cfg.aircraft]))
@@ -166,17 +166,24 @@ def run_coords(run: Run) -> dict:
 
 
 def simulate(cfg: Config, progress: bool = False, keep_on_interrupt: bool = False,
-             config_yaml: str | None = None) -> RunResult:
+             config_yaml: str | None = None, observers=()) -> RunResult:
     """Run one experiment; never raises on divergence: the termination says why it stopped.
 
     keep_on_interrupt: a KeyboardInterrupt in the loop ends the run "interrupted" with the log so
     far, instead of propagating (the CLI's Ctrl-C; a sweep worker lets it propagate, so that an
     interrupted run is never recorded as done). config_yaml: the resolved config as text, when the
-    caller has it already (it is dumped once per run: 10 000 aircraft take a while).
+    caller has it already (it is dumped once per run: 10 000 aircraft take a while). observers:
+    ``recorder.RowObserver``s (live streams) told of every logged row; they only read, so the results
+    are the same with or without them.
     """
     keep_heap_memory()
     wall0 = time.perf_counter()
-    run = build_run(cfg)
+    run = build_run(cfg, observers)
+    if observers:
+        config_yaml = config_to_yaml(cfg) if config_yaml is None else config_yaml
+        meta = {**run_attrs(run, OK, config_yaml), "aircraft_ids": list(cfg.ids), "edges": list(cfg.graph_edges)}
+        for obs in observers:
+            obs.open(meta)
     bar = tqdm(total=run.n_steps, disable=not progress, delay=2.0, unit="step", desc=cfg.name, leave=False,
                file=sys.stderr)
     loop0 = time.perf_counter()
@@ -188,6 +195,8 @@ def simulate(cfg: Config, progress: bool = False, keep_on_interrupt: bool = Fals
         termination = INTERRUPTED  # rows up to recorder.rows are whole
     finally:
         bar.close()
+        for obs in observers:
+            obs.close()
     loop_end = time.perf_counter()
     # whole ticks times dt, rounded to the nanosecond so that 288 * 0.1 reads 28.8
     time_s = np.round(np.arange(run.recorder.rows) * run.log_every * cfg.step_s, 9)
