@@ -55,7 +55,7 @@ class ConsensusLaw:
     Eq. 10 as printed (u = k B z) is this law for counter-clockwise travel only (s = -1); with s the
     direction of travel an aircraft ahead gets a larger radius and falls back either way."""
 
-    name: ClassVar[str] = "consensus"
+    name: ClassVar[str] = "paper"
     predictions_apply: ClassVar[bool] = True
 
     def __init__(self, settings: LawSettings) -> None:

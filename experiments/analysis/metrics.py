@@ -177,8 +177,8 @@ def _predicted_rates(ds: xr.Dataset, edges, n: int, gain_m_per_rad: float):
         pred = rates_from_eigenvalues(lam, speed, gain_m_per_rad, R).tolist()
         rate_modes = (lam, vecs)
     note = None
-    if not int(a.get("law_predictions_apply", 1)):  # the linearisation is of the consensus law
-        pred, note = None, f"not predicted: the linear rates are of the consensus law, not of {a.get('formation_law')}"
+    if not int(a.get("law_predictions_apply", 1)):  # the linearisation is of the paper's law
+        pred, note = None, f"not predicted: the linear rates are of the paper's law, not of {a.get('formation_law')}"
     return pred, note, rate_modes, rates_computed
 
 

@@ -125,7 +125,7 @@ class FormationConfig(_Strict):
     # distributed: an on-board node per aircraft, behind the radio and the GPS (the paper's system);
     # matrix: u_r = -s k B wrap(B^T theta - z*) from true phases (the fast path and the test oracle)
     mode: Literal["distributed", "matrix"] = "distributed"
-    law: str = "consensus"  # a law of formation.laws.LAWS (consensus: the paper's, eq. 10 signed by the direction)
+    law: str = "paper"  # a law of formation.laws.LAWS (paper: eq. 10, signed by the direction of travel)
     engage_s: NonNegFloat = 0.0
     gain_m_per_rad: PosFloat = 10.0
     max_radius_change_m: PosFloat = 6.0

@@ -358,7 +358,7 @@ class DistributedFormation:
 
 
 def _not_predicted(law: FormationLaw) -> str:
-    return f"not predicted: the linear staleness model is of the consensus law, not of {law.name}"
+    return f"not predicted: the linear staleness model is of the paper's law, not of {law.name}"
 
 
 def build_formation(cfg: Config, consensus: RadiusConsensus, gps: Gps):
