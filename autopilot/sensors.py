@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from autopilot.fleet import FleetSense
+
 _DRAWS_PER_FIX = 4  # east, north, velocity east, velocity north: drawn always, so streams stay aligned
 
 
@@ -153,3 +155,43 @@ class Airspeed:
     def read(self, k: int, true_mps: float) -> float:
         w = float(self.rngs[k].standard_normal())  # drawn always: the stream does not depend on the noise level
         return float(true_mps) + self.noise_mps * w
+
+
+# the columns of JSBSimWing.sense() the autopilot reads, in FleetSense's order (phi, theta, p, q, r, up,
+# airspeed, vertical speed): the fdm module's layout, restated here since autopilot must not import fdm
+SENSE_COLUMNS = (6, 7, 9, 10, 11, 2, 5, 12)
+_DRAWS_PER_TICK = 8  # one standard normal per sensed value, drawn always, so the streams stay aligned
+
+
+class AttitudeSensors:
+    """What the autopilot senses of every aircraft: attitude, body rates (plus a constant bias per axis),
+    baro height, airspeed and vertical speed, each the truth plus white noise.
+
+    One generator per aircraft (spawned by the caller from the run's seed and the aircraft's id): it
+    first draws the three rate biases (std rate_bias_radps), then eight standard normals a tick, one per
+    sensed value. ``sense`` takes the rows of the wings' ``sense()`` tuples, (n, 13), and returns the
+    autopilot's ``FleetSense``: value = truth (+ bias) + std * draw, in that order of operations.
+    """
+
+    def __init__(self, rngs: Sequence[np.random.Generator], attitude_noise_rad: float, rate_noise_radps: float,
+                 rate_bias_radps: float, altitude_noise_m: float, airspeed_noise_mps: float,
+                 climb_rate_noise_mps: float) -> None:
+        self.rngs = list(rngs)
+        self.std = np.array([attitude_noise_rad, attitude_noise_rad, rate_noise_radps, rate_noise_radps,
+                             rate_noise_radps, altitude_noise_m, airspeed_noise_mps, climb_rate_noise_mps], dtype=float)
+        # per aircraft (p, q, r) bias, rad/s
+        self.bias = np.array([[rate_bias_radps * b for b in rng.standard_normal(3).tolist()] for rng in self.rngs],
+                             dtype=float).reshape(len(self.rngs), 3)
+        self._noise = _Blocks(self.rngs, _DRAWS_PER_TICK)
+        self._cols = np.array(SENSE_COLUMNS)
+
+    def draws(self) -> np.ndarray:
+        """This tick's standard normals, (n, 8) (a view valid until the next call)."""
+        return self._noise.next()
+
+    def sense(self, truth: np.ndarray):
+        """FleetSense of the truth rows (n, 13, JSBSimWing.sense() order), drawing this tick's noise."""
+        x = np.asarray(truth, dtype=float)[:, self._cols]  # a copy: (n, 8) in FleetSense order
+        x[:, 2:5] += self.bias
+        x += self.std * self._noise.next()
+        return FleetSense(*x.T)
