@@ -1,0 +1,112 @@
+"""The JSBSim wings of a run read and written in one pass per control tick, through their bound nodes.
+
+Owns the fleet's hot path over ``fdm.jsbsim_wing.JSBSimWing``: the elevon and throttle commands of
+every wing written, its FDM steps run, and the autopilot's view of every wing read back, as one loop
+over the wings that calls the property nodes' bound ``set_double_value`` / ``get_double_value`` (the
+cheapest access the JSBSim Python API offers: ``bench/bench_wing_io.py`` measures it against
+``fdm[name]`` and ``get_property_value``) and hands the rows out as one array. The numbers are
+``JSBSimWing.fly()``, ``sense()`` and ``log_values()``'s, bit for bit: the same reads and the same
+float operations, in the same order. Like the wing, it never imports ``autopilot``, ``formation`` or
+``experiments``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from fdm.jsbsim_wing import _A, _E2, _HALF_PI, _TWO_PI, FT, JSBSimWing
+
+# the columns of sense() (and of WingFleet.fly/sense rows)
+SENSE_FIELDS = ("east_m", "north_m", "up_m", "vel_e_mps", "vel_n_mps", "airspeed_mps", "roll_rad", "pitch_rad",
+                "yaw_rad", "p_radps", "q_radps", "r_radps", "vel_u_mps")
+# the columns of log_values() (ground_strike as 1.0 / 0.0 here)
+LOG_FIELDS = ("pitch_rad", "yaw_rad", "alpha_rad", "elevon_left_rad", "elevon_right_rad", "throttle", "rpm",
+              "current_a", "voltage_v", "soc", "energy_used_j", "esc_limit", "ground_strike")
+
+
+class WingFleet:
+    """n ``JSBSimWing`` driven together: ``fly`` = every wing's ``fly()``, rows of an (n, 13) array."""
+
+    def __init__(self, wings: Sequence[JSBSimWing]) -> None:
+        self.wings = list(wings)
+        self.n = len(self.wings)
+        w = self.wings
+        # per wing: its bound setters, its run, its sense getters and its frame constants
+        self._io = [(x, x._set_el, x._set_er, x._set_thr, x._run, x._sense_getters, x._enu.x0, x._enu.y0,
+                     x._enu.z0, x._enu.r) for x in w]
+        self._log_getters = [g for x in w for g in x._log_getters]
+        self._sense_getters = [g for x in w for g in x._sense_getters]
+
+    def fly(self, elevon_left, elevon_right, throttle, n_steps: int) -> np.ndarray:
+        """Every wing's ``fly(left, right, throttle, n_steps)`` (inputs: one element per wing), in one
+        pass: -> the rows of their ``sense()``, (n, 13) in ``SENSE_FIELDS`` order."""
+        rows = []
+        append = rows.append
+        sin, cos, sqrt = math.sin, math.cos, math.sqrt
+        pi = math.pi
+        for (w, set_el, set_er, set_thr, run, g, x0, y0, z0, rot), left, right, thr in zip(
+                self._io, np.asarray(elevon_left, dtype=float).tolist(), np.asarray(elevon_right, dtype=float).tolist(),
+                np.asarray(throttle, dtype=float).tolist()):
+            set_el(-1.0 if left < -1.0 else 1.0 if left > 1.0 else left)
+            set_er(-1.0 if right < -1.0 else 1.0 if right > 1.0 else right)
+            d = 0.0 if thr < 0.0 else 1.0 if thr > 1.0 else thr
+            w._duty = d
+            set_thr(d)
+            if w._fresh:
+                w.step(n_steps)
+            else:
+                for _ in range(n_steps):
+                    run()
+                w._tick += n_steps
+            # JSBSimWing.sense(), inlined
+            lat, lon, h, vn, ve, vd, psi, vt, phi, theta, p, q, r = (
+                g[0](), g[1](), g[2](), g[3](), g[4](), g[5](), g[6](), g[7](), g[8](), g[9](), g[10](), g[11](),
+                g[12]())
+            sl, cl = sin(lat), cos(lat)
+            nn = _A / sqrt(1.0 - _E2 * sl * sl)
+            h *= FT
+            dx = (nn + h) * cl * cos(lon) - x0
+            dy = (nn + h) * cl * sin(lon) - y0
+            dz = (nn * (1.0 - _E2) + h) * sl - z0
+            (r00, r01, _), (r10, r11, r12), (r20, r21, r22) = rot
+            yaw = _HALF_PI - psi
+            if yaw > pi:
+                yaw -= _TWO_PI
+            elif yaw <= -pi:
+                yaw += _TWO_PI
+            append((r00 * dx + r01 * dy, r10 * dx + r11 * dy + r12 * dz, r20 * dx + r21 * dy + r22 * dz,
+                    ve * FT, vn * FT, vt * FT, phi, theta, yaw, p, q, r, -vd * FT))
+        return np.array(rows, dtype=float).reshape(self.n, 13)
+
+    def sense(self) -> np.ndarray:
+        """Every wing's ``sense()``, (n, 13) in ``SENSE_FIELDS`` order."""
+        return np.array([w.sense() for w in self.wings], dtype=float).reshape(self.n, 13)
+
+    def log_values(self) -> np.ndarray:
+        """Every wing's ``log_values()``, (n, 13) in ``LOG_FIELDS`` order, ground_strike 1.0 or 0.0."""
+        raw = np.array([g() for g in self._log_getters], dtype=float).reshape(self.n, 12)
+        out = np.empty((self.n, 13))
+        yaw = _HALF_PI - raw[:, 1]
+        out[:, 0] = raw[:, 0]
+        out[:, 1] = np.where(yaw > math.pi, yaw - _TWO_PI, np.where(yaw <= -math.pi, yaw + _TWO_PI, yaw))
+        out[:, 2:5] = raw[:, 2:5]
+        out[:, 5] = [w._duty for w in self.wings]
+        out[:, 6:12] = raw[:, 5:11]
+        out[:, 12] = raw[:, 11] > 0.5
+        return out
+
+    def set_gust_enu(self, east_mps, north_mps, up_mps) -> None:
+        """Every wing's ``set_gust_enu`` (one element per wing)."""
+        for w, e, n, u in zip(self.wings, np.asarray(east_mps, dtype=float).tolist(),
+                              np.asarray(north_mps, dtype=float).tolist(), np.asarray(up_mps, dtype=float).tolist()):
+            w.set_gust_enu(e, n, u)
+
+    def wind_enu(self) -> np.ndarray:
+        """Every wing's ``wind_enu()``, (n, 3) east, north, up (m/s)."""
+        return np.array([w.wind_enu() for w in self.wings], dtype=float).reshape(self.n, 3)
+
+
+__all__ = ["WingFleet", "SENSE_FIELDS", "LOG_FIELDS"]
