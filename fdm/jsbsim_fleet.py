@@ -27,13 +27,30 @@ LOG_FIELDS = ("pitch_rad", "yaw_rad", "alpha_rad", "elevon_left_rad", "elevon_ri
               "current_a", "voltage_v", "soc", "energy_used_j", "esc_limit", "ground_strike")
 
 
-class WingFleet:
-    """n ``JSBSimWing`` driven together: ``fly`` = every wing's ``fly()``, rows of an (n, 13) array."""
+# from this many wings on, the reads are converted to SI/ENU as arrays (fixed cost of some tens of us)
+# rather than wing by wing in plain floats (about a microsecond each); bench/bench_wing_io.py
+ARRAYS_FROM = 64
 
-    def __init__(self, wings: Sequence[JSBSimWing]) -> None:
+
+class WingFleet:
+    """n ``JSBSimWing`` driven together: ``fly`` = every wing's ``fly()``, rows of an (n, 13) array.
+
+    convert: "python" (wing by wing), "numpy" (the fleet's reads as arrays; the sines and cosines of
+    latitude and longitude still from ``math``, as sense() takes them) or "auto" (by ``ARRAYS_FROM``).
+    """
+
+    def __init__(self, wings: Sequence[JSBSimWing], convert: str = "auto") -> None:
+        if convert not in ("auto", "python", "numpy"):
+            raise ValueError(f"convert: auto, python or numpy, got {convert!r}")
         self.wings = list(wings)
         self.n = len(self.wings)
+        self.convert = ("numpy" if self.n >= ARRAYS_FROM else "python") if convert == "auto" else convert
         w = self.wings
+        self._x0 = np.array([x._enu.x0 for x in w])
+        self._y0 = np.array([x._enu.y0 for x in w])
+        self._z0 = np.array([x._enu.z0 for x in w])
+        self._rot = [np.array([x._enu.r[i][j] for x in w]) for i in range(3) for j in range(3)]
+        self._steps = [(x, x._set_el, x._set_er, x._set_thr, x._run) for x in w]
         # per wing: its bound setters, its run, its sense getters and its frame constants
         self._io = [(x, x._set_el, x._set_er, x._set_thr, x._run, x._sense_getters, x._enu.x0, x._enu.y0,
                      x._enu.z0, x._enu.r) for x in w]
@@ -43,6 +60,8 @@ class WingFleet:
     def fly(self, elevon_left, elevon_right, throttle, n_steps: int) -> np.ndarray:
         """Every wing's ``fly(left, right, throttle, n_steps)`` (inputs: one element per wing), in one
         pass: -> the rows of their ``sense()``, (n, 13) in ``SENSE_FIELDS`` order."""
+        if self.convert == "numpy":
+            return self._fly_numpy(elevon_left, elevon_right, throttle, n_steps)
         rows = []
         append = rows.append
         sin, cos, sqrt = math.sin, math.cos, math.sqrt
@@ -81,12 +100,61 @@ class WingFleet:
                     ve * FT, vn * FT, vt * FT, phi, theta, yaw, p, q, r, -vd * FT))
         return np.array(rows, dtype=float).reshape(self.n, 13)
 
+    def _fly_numpy(self, elevon_left, elevon_right, throttle, n_steps: int) -> np.ndarray:
+        for (w, set_el, set_er, set_thr, run), left, right, thr in zip(
+                self._steps, np.asarray(elevon_left, dtype=float).tolist(), np.asarray(elevon_right, dtype=float).tolist(),
+                np.asarray(throttle, dtype=float).tolist()):
+            set_el(-1.0 if left < -1.0 else 1.0 if left > 1.0 else left)
+            set_er(-1.0 if right < -1.0 else 1.0 if right > 1.0 else right)
+            d = 0.0 if thr < 0.0 else 1.0 if thr > 1.0 else thr
+            w._duty = d
+            set_thr(d)
+            if w._fresh:
+                w.step(n_steps)
+            else:
+                for _ in range(n_steps):
+                    run()
+                w._tick += n_steps
+        return self._sense_numpy()
+
+    def _sense_numpy(self) -> np.ndarray:
+        """JSBSimWing.sense() of every wing, the same operations on arrays (trigonometry from math)."""
+        raw = np.array([g() for g in self._sense_getters], dtype=float).reshape(self.n, 13)
+        lat, lon = raw[:, 0].tolist(), raw[:, 1].tolist()
+        sin, cos = math.sin, math.cos
+        sl, cl = np.array([sin(x) for x in lat]), np.array([cos(x) for x in lat])
+        slon, clon = np.array([sin(x) for x in lon]), np.array([cos(x) for x in lon])
+        nn = _A / np.sqrt(1.0 - _E2 * sl * sl)
+        h = raw[:, 2] * FT
+        nh = nn + h
+        dx = nh * cl * clon - self._x0
+        dy = nh * cl * slon - self._y0
+        dz = (nn * (1.0 - _E2) + h) * sl - self._z0
+        r00, r01, _, r10, r11, r12, r20, r21, r22 = self._rot
+        out = np.empty((self.n, 13))
+        out[:, 0] = r00 * dx + r01 * dy
+        out[:, 1] = r10 * dx + r11 * dy + r12 * dz
+        out[:, 2] = r20 * dx + r21 * dy + r22 * dz
+        out[:, 3] = raw[:, 4] * FT
+        out[:, 4] = raw[:, 3] * FT
+        out[:, 5] = raw[:, 7] * FT
+        out[:, 6:8] = raw[:, 8:10]
+        yaw = _HALF_PI - raw[:, 6]
+        out[:, 8] = np.where(yaw > math.pi, yaw - _TWO_PI, np.where(yaw <= -math.pi, yaw + _TWO_PI, yaw))
+        out[:, 9:12] = raw[:, 10:13]
+        out[:, 12] = -raw[:, 5] * FT
+        return out
+
     def sense(self) -> np.ndarray:
         """Every wing's ``sense()``, (n, 13) in ``SENSE_FIELDS`` order."""
+        if self.convert == "numpy":
+            return self._sense_numpy()
         return np.array([w.sense() for w in self.wings], dtype=float).reshape(self.n, 13)
 
     def log_values(self) -> np.ndarray:
         """Every wing's ``log_values()``, (n, 13) in ``LOG_FIELDS`` order, ground_strike 1.0 or 0.0."""
+        if self.convert == "python":
+            return np.array([w.log_values() for w in self.wings], dtype=float).reshape(self.n, 13)
         raw = np.array([g() for g in self._log_getters], dtype=float).reshape(self.n, 12)
         out = np.empty((self.n, 13))
         yaw = _HALF_PI - raw[:, 1]

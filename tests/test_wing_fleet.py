@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pytest
 
 from fdm.jsbsim_fleet import WingFleet
 from fdm.jsbsim_wing import JSBSimWing, WingInit, WingParams
@@ -16,9 +17,10 @@ def wings():
     return [JSBSimWing(WingParams(), init, seed=11 + k, wind_enu_mps=(1.0, -2.0, 0.0)) for k, init in enumerate(INITS)]
 
 
-def test_fleet_fly_sense_and_log_equal_the_wings_own():
+@pytest.mark.parametrize("convert", ["python", "numpy"])
+def test_fleet_fly_sense_and_log_equal_the_wings_own(convert):
     one, many = wings(), wings()
-    fleet = WingFleet(many)
+    fleet = WingFleet(many, convert=convert)
     assert np.array_equal(fleet.sense(), np.array([w.sense() for w in one]))
     rng = np.random.default_rng(4)
     for t in range(240):
@@ -38,9 +40,10 @@ def test_fleet_fly_sense_and_log_equal_the_wings_own():
     assert np.ptp(got[:, 6]) > math.radians(1.0)
 
 
-def test_fleet_gusts_go_to_every_wing():
+@pytest.mark.parametrize("convert", ["python", "numpy"])
+def test_fleet_gusts_go_to_every_wing(convert):
     one, many = wings(), wings()
-    fleet = WingFleet(many)
+    fleet = WingFleet(many, convert=convert)
     g = np.array([[0.5, -0.3, 0.2], [1.0, 0.0, -0.4], [-0.7, 0.9, 0.0]])
     for w, (e, n, u) in zip(one, g):
         w.set_gust_enu(e, n, u)
