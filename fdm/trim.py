@@ -21,7 +21,9 @@ import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
-from scipy.optimize import least_squares, minimize_scalar
+
+# scipy.optimize (0.3-0.6 s to import) is imported where a trim is solved: a run whose trim comes from
+# the design cache only needs TrimPoint and wing_init from here
 
 from fdm.jsbsim_wing import G0, JSBSimWing, WingInit, pitch_for_flight_path
 
@@ -96,6 +98,8 @@ def evaluate(wing: JSBSimWing, airspeed_mps: float, flight_path_rad: float, bank
 
 
 def _solve(fun, x0, lb, ub, tol: float):
+    from scipy.optimize import least_squares
+
     sol = least_squares(fun, x0, bounds=(lb, ub), x_scale="jac", diff_step=1e-4,
                         xtol=1e-10, ftol=1e-12, gtol=1e-12, max_nfev=200)
     res = float(np.linalg.norm(sol.fun))
@@ -241,6 +245,8 @@ def min_level_speed(wing: JSBSimWing, tol: float = 1e-5,
         except TrimError:
             return 1e3
 
+    from scipy.optimize import minimize_scalar
+
     best = minimize_scalar(speed, bounds=(lo, hi), method="bounded", options={"xatol": math.radians(0.05)})
     alpha = float(best.x)
     if pt_e is not None and pt_e.alpha_rad - alpha < math.radians(0.1):
@@ -269,6 +275,8 @@ def climb_at(wing: JSBSimWing, airspeed_mps: float, throttle: float = 1.0,
 
 def max_climb(wing: JSBSimWing, v_lo: float, v_hi: float) -> TrimPoint:
     """Best steady climb rate at full throttle over airspeeds in [v_lo, v_hi]."""
+    from scipy.optimize import minimize_scalar
+
     best = minimize_scalar(lambda v: -climb_at(wing, v).climb_rate_mps, bounds=(v_lo, v_hi),
                            method="bounded", options={"xatol": 0.05})
     return climb_at(wing, float(best.x))

@@ -1,0 +1,201 @@
+"""The trim, linear-model coefficients and designed gains of a wing, cached on disk across runs.
+
+Owns ``trimmed_design``: level trim of the JSBSim wing at one airspeed (``fdm.trim``), its linear
+model (``fdm.linmodel``), the low-order plant coefficients and the gains (``autopilot.design``),
+about a second of work a run's set-up would otherwise repeat. The result is stored as JSON under the
+user's cache directory (``$DCFSIM_CACHE_DIR``, else ``$XDG_CACHE_HOME/dcfsim``, else
+``~/.cache/dcfsim``; never inside the repository; ``DCFSIM_CACHE_DIR=off`` turns the disk cache
+off), one file per key, written atomically (a temporary file renamed over it), and read back to the
+same values and the same Python types, bit for bit (floats through their shortest round-trip repr).
+
+The key is a SHA-256 of everything the result depends on: the settings (model, pack, airspeed,
+origin, design targets), the bytes of the aircraft's files (``aircraft/<model>/**`` and the engines
+and propellers under ``aircraft/engine/**`` it loads), the source of the modules that compute it,
+and the versions of JSBSim, NumPy and SciPy. Change any of them and the design is computed afresh.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import hashlib
+import json
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from autopilot.design import DesignTargets, PlantCoefficients, coefficients_from_linear_model, design_gains
+from autopilot.loops import Gains
+
+FORMAT = 1  # bump when the stored layout changes
+ENV = "DCFSIM_CACHE_DIR"
+_REPO = Path(__file__).resolve().parents[1]
+_memo: dict[str, tuple] = {}
+
+
+def cache_dir() -> Path | None:
+    """Where designs are stored (None: disk cache off)."""
+    env = os.environ.get(ENV)
+    if env is not None and env.strip().lower() in ("off", "0", "none", ""):
+        return None
+    if env:
+        d = Path(env).expanduser()
+    else:
+        xdg = os.environ.get("XDG_CACHE_HOME")
+        d = (Path(xdg).expanduser() if xdg else Path.home() / ".cache") / "dcfsim"
+    d = d.resolve()
+    if d == _REPO or _REPO in d.parents:
+        raise ValueError(f"{ENV}: the design cache must live outside the repository, got {d}")
+    return d
+
+
+def _source_files() -> list[Path]:
+    import fdm.battery
+    import fdm.jsbsim_wing
+    import fdm.linmodel
+    import fdm.trim
+
+    import autopilot.design
+    import autopilot.loops
+
+    return [Path(m.__file__) for m in (fdm.battery, fdm.jsbsim_wing, fdm.linmodel, fdm.trim, autopilot.design,
+                                       autopilot.loops)] + [Path(__file__)]
+
+
+def _aircraft_files(aircraft_dir: Path, model: str) -> list[Path]:
+    files = [p for sub in (model, "engine") for p in sorted((aircraft_dir / sub).rglob("*")) if p.is_file()]
+    if not (aircraft_dir / model / f"{model}.xml").is_file():
+        raise FileNotFoundError(f"no JSBSim model {model!r} under {aircraft_dir}")
+    return files
+
+
+def design_key(model: str, pack: str, airspeed_mps: float, origin: tuple[float, float, float],
+               targets: DesignTargets = DesignTargets(), aircraft_dir: Path | str | None = None) -> str:
+    """The cache key (hex SHA-256) of a design: settings, aircraft files, code and library versions."""
+    import jsbsim
+    import scipy
+
+    from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR
+
+    adir = Path(aircraft_dir) if aircraft_dir is not None else DEFAULT_AIRCRAFT_DIR
+    h = hashlib.sha256()
+    settings = {"format": FORMAT, "model": model, "pack": pack, "airspeed_mps": float(airspeed_mps).hex(),
+                "origin": [float(v).hex() for v in origin],
+                "targets": {f.name: float(getattr(targets, f.name)).hex() for f in dataclasses.fields(targets)},
+                "versions": [jsbsim.__version__, np.__version__, scipy.__version__]}
+    h.update(json.dumps(settings, sort_keys=True).encode())
+    for label, root, files in (("aircraft", adir, _aircraft_files(adir, model)),
+                               ("code", _REPO, _source_files())):
+        for p in files:
+            try:
+                name = p.relative_to(root).as_posix()
+            except ValueError:
+                name = p.name
+            h.update(f"\0{label}:{name}\0".encode())
+            h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def _encode(v):
+    if isinstance(v, np.floating):
+        return {"float64": float(v).hex()}
+    if isinstance(v, bool | int):
+        return {type(v).__name__: v}
+    if isinstance(v, float):
+        return {"float": v.hex()}
+    if isinstance(v, tuple):
+        return {"tuple": [_encode(x) for x in v]}
+    if v is None:
+        return {"none": None}
+    raise TypeError(f"cannot store {type(v).__name__}")
+
+
+def _decode(d):
+    (tag, v), = d.items()
+    if tag == "float64":
+        return np.float64(float.fromhex(v))
+    if tag == "float":
+        return float.fromhex(v)
+    if tag == "tuple":
+        return tuple(_decode(x) for x in v)
+    if tag == "none":
+        return None
+    return {"bool": bool, "int": int}[tag](v)
+
+
+def _to_json(obj) -> dict:
+    return {f.name: _encode(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
+
+
+def _from_json(cls, d: dict):
+    return cls(**{k: _decode(v) for k, v in d.items()})
+
+
+def compute_design(model: str, pack: str, airspeed_mps: float, origin: tuple[float, float, float],
+                   targets: DesignTargets = DesignTargets(), aircraft_dir: Path | str | None = None):
+    """Level trim, linear model, plant coefficients and gains, computed afresh -> (TrimPoint,
+    PlantCoefficients, Gains)."""
+    from fdm.jsbsim_wing import GeodeticOrigin, JSBSimWing, WingInit, WingParams
+    from fdm.linmodel import control_matrix, state_matrix
+    from fdm.trim import trim_level
+
+    wing = JSBSimWing(WingParams(model=model, pack=pack, origin=GeodeticOrigin(*origin)), WingInit(), seed=1,
+                      aircraft_dir=aircraft_dir)
+    tp = trim_level(wing, airspeed_mps)
+    A, B = state_matrix(wing, tp), control_matrix(wing, tp)
+    coeffs = coefficients_from_linear_model(A, B, airspeed_mps, tp.pitch_rad, tp.elevator, tp.throttle, tp.alpha_rad)
+    return tp, coeffs, design_gains(coeffs, targets)
+
+
+def trimmed_design(model: str, pack: str, airspeed_mps: float, origin: tuple[float, float, float],
+                   targets: DesignTargets = DesignTargets(), aircraft_dir: Path | str | None = None):
+    """``compute_design``, from the disk cache when it holds this key (and kept in the process)."""
+    from fdm.trim import TrimPoint
+
+    key = design_key(model, pack, airspeed_mps, origin, targets, aircraft_dir)
+    hit = _memo.get(key)
+    if hit is not None:
+        return hit
+    d = cache_dir()
+    path = None if d is None else d / f"design-{key}.json"
+    if path is not None and path.is_file():
+        try:
+            data = json.loads(path.read_text())
+            out = (_from_json(TrimPoint, data["trim"]), _from_json(PlantCoefficients, data["coefficients"]),
+                   _from_json(Gains, data["gains"]))
+        except (ValueError, KeyError, TypeError):  # a damaged or foreign file: compute afresh, overwrite
+            out = None
+        if out is not None:
+            _memo[key] = out
+            return out
+    out = compute_design(model, pack, airspeed_mps, origin, targets, aircraft_dir)
+    if path is not None:
+        _write_atomic(path, json.dumps({"format": FORMAT, "key": key, "trim": _to_json(out[0]),
+                                        "coefficients": _to_json(out[1]), "gains": _to_json(out[2])}, indent=1))
+    _memo[key] = out
+    return out
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)  # atomic on POSIX: a reader sees the old file or the whole new one
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+
+
+def clear_memo() -> None:
+    """Forget the designs kept in this process (the disk cache stays)."""
+    _memo.clear()
+
+
+__all__ = ["trimmed_design", "compute_design", "design_key", "cache_dir", "clear_memo", "ENV"]
