@@ -278,22 +278,46 @@ class FleetAutopilot:
         left, right = mix_elevons_fleet(elevator, aileron)
         return FleetCommand(elevator, aileron, throttle, left, right)
 
+    def _sync_to_scalar(self) -> None:
+        """The array state into the scalar pass's per-wing lists (same floats)."""
+        cols = np.vstack([self._i3, self._i_pitch, self._wash, self._climb_f, self._v_f, self._v_prev, self._v_dot])
+        self._s = cols.T.tolist()
+
+    def _sync_from_scalar(self) -> None:
+        a = np.array(self._s, dtype=float).reshape(self.n, 9).T
+        self._i3 = a[:3].copy()
+        self._i_pitch, self._wash, self._climb_f, self._v_f, self._v_prev, self._v_dot = (a[k].copy() for k in range(3, 9))
+
     def _update_scalar(self, dt, bank_sp, alt_sp, speed_sp, s: FleetSense) -> FleetCommand:
-        """The loops of autopilot.loops inlined, wing by wing, on plain floats (the same operations)."""
+        sensed = zip(s.phi_rad.tolist(), s.theta_rad.tolist(), s.p_radps.tolist(), s.q_radps.tolist(),
+                     s.r_radps.tolist(), s.alt_m.tolist(), s.airspeed_mps.tolist(), s.climb_rate_mps.tolist())
+        out = np.array(self.update_rows(dt, np.asarray(bank_sp, dtype=float).tolist(),
+                                        np.asarray(alt_sp, dtype=float).tolist(),
+                                        np.asarray(speed_sp, dtype=float).tolist(), sensed), dtype=float)
+        out = out.reshape(self.n, 5).T
+        return FleetCommand(out[0], out[1], out[2], out[3], out[4])
+
+    def update_rows(self, dt: float, bank_sp: Sequence[float], alt_sp: Sequence[float], speed_sp: Sequence[float],
+                    sensed) -> list[tuple[float, float, float, float, float]]:
+        """``update`` on plain floats, for small fleets where array conversions cost more than the loops.
+
+        sensed: one row per wing, (phi, theta, p, q, r, alt, airspeed, climb_rate) in ``FleetSense``'s
+        order (``AttitudeSensors.sense_rows``); -> one row per wing, (elevator, aileron, throttle,
+        elevon_left, elevon_right). Same state, same numbers as ``update`` with either backend.
+        """
         dt = float(dt)
         first = self._first
         self._first = False
+        if self.backend != "scalar":
+            self._sync_to_scalar()
         tecs = self.tecs is not None
         a05 = dt / (0.5 + dt)
         a1 = dt / (1.0 + dt)
-        n = self.n
-        out_e, out_a, out_t, out_l, out_r = [0.0] * n, [0.0] * n, [0.0] * n, [0.0] * n, [0.0] * n
+        out = []
+        append = out.append
         cos, sin = math.cos, math.sin
-        rows = zip(self._consts, self._s, np.asarray(bank_sp, dtype=float).tolist(),
-                   np.asarray(alt_sp, dtype=float).tolist(), np.asarray(speed_sp, dtype=float).tolist(),
-                   s.phi_rad.tolist(), s.theta_rad.tolist(), s.p_radps.tolist(), s.q_radps.tolist(),
-                   s.r_radps.tolist(), s.alt_m.tolist(), s.airspeed_mps.tolist(), s.climb_rate_mps.tolist())
-        for k, (c, st, bank, alt_set, v_set, phi, theta, p, q, r, alt, airspeed, climb) in enumerate(rows):
+        rows = zip(self._consts, self._s, bank_sp, alt_sp, speed_sp, sensed)
+        for c, st, bank, alt_set, v_set, (phi, theta, p, q, r, alt, airspeed, climb) in rows:
             (mb, rkp, rki, rkd, kr, wtau, pkp, pki, pkd, pt, et, tt, pff, minp, maxp, maxe) = c[:16]
             # bank setpoint clamp
             bank = -mb if bank < -mb else mb if bank > mb else bank
@@ -405,8 +429,10 @@ class FleetAutopilot:
             ail = -1.0 if aileron < -1.0 else 1.0 if aileron > 1.0 else aileron
             room = 1.0 - abs(ail)
             el = -room if elevator < -room else room if elevator > room else elevator
-            out_e[k], out_a[k], out_t[k], out_l[k], out_r[k] = elevator, aileron, throttle, el - ail, el + ail
-        return FleetCommand(np.array(out_e), np.array(out_a), np.array(out_t), np.array(out_l), np.array(out_r))
+            append((elevator, aileron, throttle, el - ail, el + ail))
+        if self.backend != "scalar":
+            self._sync_from_scalar()
+        return out
 
 
 __all__ = ["FleetAutopilot", "FleetCommand", "FleetSense", "TecsSettings", "mix_elevons_fleet", "SCALAR_BELOW"]

@@ -184,6 +184,8 @@ class AttitudeSensors:
                              dtype=float).reshape(len(self.rngs), 3)
         self._noise = _Blocks(self.rngs, _DRAWS_PER_TICK)
         self._cols = np.array(SENSE_COLUMNS)
+        self._std_list = self.std.tolist()
+        self._bias_list = [tuple(b) for b in self.bias.tolist()]
 
     def draws(self) -> np.ndarray:
         """This tick's standard normals, (n, 8) (a view valid until the next call)."""
@@ -195,3 +197,14 @@ class AttitudeSensors:
         x[:, 2:5] += self.bias
         x += self.std * self._noise.next()
         return FleetSense(*x.T)
+
+    def sense_rows(self, truth) -> list[tuple[float, ...]]:
+        """``sense`` on plain floats, for small fleets: truth, one 13-value row per wing (the wings'
+        ``sense()`` tuples) -> one row per wing in FleetSense's order (``FleetAutopilot.update_rows``)."""
+        sd0, sd1, sd2, sd3, sd4, sd5, sd6, sd7 = self._std_list
+        out = []
+        append = out.append
+        for s, e, (bp, bq, br) in zip(truth, self._noise.next().tolist(), self._bias_list):
+            append((s[6] + sd0 * e[0], s[7] + sd1 * e[1], s[9] + bp + sd2 * e[2], s[10] + bq + sd3 * e[3],
+                    s[11] + br + sd4 * e[4], s[2] + sd5 * e[5], s[5] + sd6 * e[6], s[12] + sd7 * e[7]))
+        return out

@@ -62,13 +62,19 @@ class WingFleet:
         pass: -> the rows of their ``sense()``, (n, 13) in ``SENSE_FIELDS`` order."""
         if self.convert == "numpy":
             return self._fly_numpy(elevon_left, elevon_right, throttle, n_steps)
+        rows = self.fly_rows(np.asarray(elevon_left, dtype=float).tolist(), np.asarray(elevon_right, dtype=float).tolist(),
+                             np.asarray(throttle, dtype=float).tolist(), n_steps)
+        return np.array(rows, dtype=float).reshape(self.n, 13)
+
+    def fly_rows(self, elevon_left: Sequence[float], elevon_right: Sequence[float], throttle: Sequence[float],
+                 n_steps: int) -> list[tuple[float, ...]]:
+        """``fly`` on plain floats, for small fleets: -> each wing's ``sense()`` tuple (a list)."""
         rows = []
         append = rows.append
         sin, cos, sqrt = math.sin, math.cos, math.sqrt
         pi = math.pi
         for (w, set_el, set_er, set_thr, run, g, x0, y0, z0, rot), left, right, thr in zip(
-                self._io, np.asarray(elevon_left, dtype=float).tolist(), np.asarray(elevon_right, dtype=float).tolist(),
-                np.asarray(throttle, dtype=float).tolist()):
+                self._io, elevon_left, elevon_right, throttle):
             set_el(-1.0 if left < -1.0 else 1.0 if left > 1.0 else left)
             set_er(-1.0 if right < -1.0 else 1.0 if right > 1.0 else right)
             d = 0.0 if thr < 0.0 else 1.0 if thr > 1.0 else thr
@@ -98,7 +104,7 @@ class WingFleet:
                 yaw += _TWO_PI
             append((r00 * dx + r01 * dy, r10 * dx + r11 * dy + r12 * dz, r20 * dx + r21 * dy + r22 * dz,
                     ve * FT, vn * FT, vt * FT, phi, theta, yaw, p, q, r, -vd * FT))
-        return np.array(rows, dtype=float).reshape(self.n, 13)
+        return rows
 
     def _fly_numpy(self, elevon_left, elevon_right, throttle, n_steps: int) -> np.ndarray:
         for (w, set_el, set_er, set_thr, run), left, right, thr in zip(

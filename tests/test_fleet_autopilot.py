@@ -49,29 +49,38 @@ def inputs(rng: np.random.Generator, n: int, steps: int):
         yield sp, x.copy()
 
 
+def run_fleet(fleet: FleetAutopilot, how: str, t: int, sp, x) -> tuple[np.ndarray, ...]:
+    """One tick through the array API ("array"), the plain-float rows API ("rows"), or each in turn."""
+    if how == "rows" or (how == "alternate" and t % 3 == 1):
+        out = np.array(fleet.update_rows(DT, sp[0].tolist(), sp[1].tolist(), sp[2].tolist(), x.tolist()))
+        return tuple(out.T)
+    cmd = fleet.update(DT, sp[0], sp[1], sp[2], FleetSense(*(x[:, j].copy() for j in range(8))))
+    return cmd.elevator, cmd.aileron, cmd.throttle, cmd.elevon_left, cmd.elevon_right
+
+
 def same(a, b) -> bool:
     """Equal bit for bit (NaN and the sign of zero included)."""
     return np.asarray(a, dtype=float).tobytes() == np.asarray(b, dtype=float).tobytes()
 
 
-@pytest.mark.parametrize("backend", ["numpy", "scalar"])
+@pytest.mark.parametrize("backend,how", [("numpy", "array"), ("scalar", "array"), ("scalar", "rows"),
+                                         ("numpy", "alternate")])
 @pytest.mark.parametrize("vertical", ["classic", "tecs"])
 @pytest.mark.parametrize("damper", ["off", "on", "mixed"])
 @pytest.mark.parametrize("seed", [0, 1])
-def test_fleet_equals_the_per_wing_autopilot_bit_for_bit(backend, vertical, damper, seed):
+def test_fleet_equals_the_per_wing_autopilot_bit_for_bit(backend, how, vertical, damper, seed):
     n, steps = 7, 400
     rng, aps, gains, banks, ts = build(seed, n, vertical, damper)
     tecs = None if vertical == "classic" else ts
     fleet = FleetAutopilot(gains, banks, tecs, backend=backend)
     seen = {"ail_sat": 0, "thr_sat": 0, "elev_mix": 0, "pitch_cap": 0}
-    for sp, x in inputs(rng, n, steps):
-        sense = FleetSense(*(x[:, j].copy() for j in range(8)))
-        cmd = fleet.update(DT, sp[0], sp[1], sp[2], sense)
+    for tick, (sp, x) in enumerate(inputs(rng, n, steps)):
+        got = run_fleet(fleet, how, tick, sp, x)
         ref = [ap.update(DT, sp[0, k], sp[1, k], sp[2, k], *x[k]) for k, ap in enumerate(aps)]
         e, a, t = (np.array(c) for c in zip(*ref))
         lr = np.array([mix_elevons(ek, ak) for ek, ak in zip(e, a)])
-        assert same(cmd.elevator, e) and same(cmd.aileron, a) and same(cmd.throttle, t)
-        assert same(cmd.elevon_left, lr[:, 0]) and same(cmd.elevon_right, lr[:, 1])
+        assert same(got[0], e) and same(got[1], a) and same(got[2], t)
+        assert same(got[3], lr[:, 0]) and same(got[4], lr[:, 1])
         i = fleet.integrals()
         assert same(i["roll"], [ap.roll.pi.i for ap in aps]) and same(i["pitch"], [ap.pitch.pi.i for ap in aps])
         if vertical == "tecs":

@@ -45,9 +45,12 @@ def test_attitude_sensors_draw_and_add_as_the_per_aircraft_code():
         [np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(STREAM_SENSORS, i))) for i in ids],
         math.radians(att), math.radians(rate), math.radians(bias_dps), alt, spd, climb)
     for t in range(n_ticks):
-        s = sensors.sense(truth[t])
-        got = np.stack([s.phi_rad, s.theta_rad, s.p_radps, s.q_radps, s.r_radps, s.alt_m, s.airspeed_mps,
-                        s.climb_rate_mps], axis=1)
+        if t % 2:  # the plain-float rows, on the wings' tuples
+            got = np.array(sensors.sense_rows([tuple(r) for r in truth[t].tolist()]))
+        else:
+            s = sensors.sense(truth[t])
+            got = np.stack([s.phi_rad, s.theta_rad, s.p_radps, s.q_radps, s.r_radps, s.alt_m, s.airspeed_mps,
+                            s.climb_rate_mps], axis=1)
         assert got.tobytes() == ref[t].tobytes(), t
     # and the noise is there: the sensed values are not the truth
     assert not np.array_equal(got[:, 0], truth[-1][:, 6])

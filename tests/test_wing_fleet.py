@@ -28,7 +28,10 @@ def test_fleet_fly_sense_and_log_equal_the_wings_own(convert):
         left, right = rng.normal(0.05, 0.3 if t % 40 else 1.5, (2, 3))
         thr = rng.uniform(-0.2, 1.2, 3)
         ref = np.array([w.fly(a, b, c, 2) for w, a, b, c in zip(one, left, right, thr)])
-        got = fleet.fly(left, right, thr, 2)
+        if t % 2 and convert == "python":
+            got = np.array(fleet.fly_rows(left.tolist(), right.tolist(), thr.tolist(), 2))
+        else:
+            got = fleet.fly(left, right, thr, 2)
         assert got.tobytes() == ref.tobytes(), t
         if t % 20 == 0:
             ref_log = np.array([w.log_values() for w in one], dtype=float)
