@@ -181,6 +181,43 @@ def measure(cfg, ticks: int) -> dict[str, float]:
     return out
 
 
+def run_in_loop(cfg, ticks: int) -> dict[str, float]:
+    """The FDM's run() as timed inside each closed loop (a timer around every call), against bare."""
+    acc = {"old": 0.0, "new": 0.0}
+
+    def wrap(w, key):
+        run = w._fdm.run
+        clock = time.perf_counter
+
+        def timed_run():
+            t0 = clock()
+            r = run()
+            acc[key] += clock() - t0
+            return r
+        w._run = timed_run
+
+    v_old = SixDofVehicles(cfg)
+    v_new = SixDofVehicles(cfg)
+    for w in v_old.wings:
+        wrap(w, "old")
+    for w in v_new.wings:
+        wrap(w, "new")
+    drv = FleetDriver(v_new)
+    sp = [setpoints(v_old, t) for t in range(ticks)]
+    t_old = timed(lambda t: v_old.step(*sp[t]), ticks)
+    t_new = timed(lambda t: drv.step(*sp[t]), ticks)
+    sub = v_old.substeps
+    runs = [w._fdm.run for w in v_old.wings]
+
+    def bare(t):
+        for run in runs:
+            for _ in range(sub):
+                run()
+    t_bare = timed(bare, ticks)
+    return {"old_total": t_old / t_bare, "old_run": acc["old"] / t_bare, "new_total": t_new / t_bare,
+            "new_run": acc["new"] / t_bare}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--n", type=int, default=3, help="3: imav2017; otherwise a generated tree fleet")
@@ -215,6 +252,11 @@ def main() -> None:
                      ("new_io", "WingFleet.fly I/O"), ("new_sensors_rows", "AttitudeSensors.sense_rows"),
                      ("new_autopilot_rows", "FleetAutopilot.update_rows"), ("new_io_rows", "WingFleet.fly_rows I/O")):
         print(f"          {label:26s} {bare[k]:5.2f}   ({med[k] / n * 1e6:.2f} us per aircraft-tick)")
+    loop = [run_in_loop(cfg, args.ticks) for _ in range(args.repeats)]
+    lm = {k: float(np.median([r[k] for r in loop])) for k in loop[0]}
+    print("run() timed inside the loop (a timer around each call; ratio to the bare run() of the same ticks):")
+    print(f"  before: step {lm['old_total']:.2f} = run() {lm['old_run']:.2f} + the rest {lm['old_total'] - lm['old_run']:.2f}")
+    print(f"  after:  step {lm['new_total']:.2f} = run() {lm['new_run']:.2f} + the rest {lm['new_total'] - lm['new_run']:.2f}")
     print(f"  overhead after / before: {(bare['new_step'] - 1) / (bare['old_step'] - 1):.2f} (auto), "
           f"{(bare['new_step_arrays'] - 1) / (bare['old_step'] - 1):.2f} (arrays)")
 
