@@ -84,20 +84,29 @@ def check_equal(cfg, ticks: int, **driver) -> None:
           f"{'rows' if new.use_rows else 'arrays'}), the fleet pieces' states equal SixDofVehicles.step's bit for bit")
 
 
-def timed(fn, ticks: int) -> float:
-    t0 = time.perf_counter()
-    for t in range(ticks):
-        fn(t)
-    return time.perf_counter() - t0
+CHUNK = 20  # ticks: the parts take turns in chunks this long, so a change of the machine's load hits all
+
+
+def interleaved(parts, ticks: int) -> dict[str, float]:
+    """Seconds per tick of each part, the parts run in turns of CHUNK ticks over the same ticks."""
+    acc = dict.fromkeys((name for name, _ in parts), 0.0)
+    clock = time.perf_counter
+    for start in range(0, ticks, CHUNK):
+        span = range(start, min(ticks, start + CHUNK))
+        for name, fn in parts:
+            t0 = clock()
+            for t in span:
+                fn(t)
+            acc[name] += clock() - t0
+    return {k: v / ticks for k, v in acc.items()}
 
 
 def measure(cfg, ticks: int) -> dict[str, float]:
-    """Seconds per tick of each part, before and after (one set of wings each, the bare run() of both)."""
+    """Seconds per tick of each part, before and after, and of the bare run(): each on its own wings."""
     v_old = SixDofVehicles(cfg)
     drv = FleetDriver(SixDofVehicles(cfg))
     n, sub = v_old.n, v_old.substeps
-    runs_old = [w._fdm.run for w in v_old.wings]
-    runs_new = [w._fdm.run for w in drv.v.wings]
+    runs_bare = [w._fdm.run for w in SixDofVehicles(cfg).wings]
     sp = [setpoints(v_old, t) for t in range(ticks)]
     spl = [tuple(x.tolist() for x in p) for p in sp]
 
@@ -113,72 +122,70 @@ def measure(cfg, ticks: int) -> dict[str, float]:
 
     el, th = np.full(n, 0.05), np.full(n, 0.5)
 
-    # the parts of the old step, each alone on the state it has reached
-    noises = [nz.next for nz in v_old.noise]
+    # the parts, each alone, on their own wings (their side effects must not touch the flying ones)
+    v_parts, dp = SixDofVehicles(cfg), FleetDriver(SixDofVehicles(cfg))
+    drv_arrays = FleetDriver(SixDofVehicles(cfg), rows=False)
+    noises = [nz.next for nz in v_parts.noise]
 
     def old_noise(t):
         for nz in noises:
             nz()
 
-    sd = v_old._sd
+    sd = v_parts._sd
 
     def old_autopilot(t):
         banks, alts, speeds = spl[t]
-        for s, ap, bank, alt, speed, (bp, bq, br) in zip(v_old._states, v_old.autopilots, banks, alts, speeds,
-                                                        v_old.bias):
-            e, a = ap.update(v_old.dt_s, bank, alt, speed, s[6] + sd[0] * 0.1, s[7] + sd[1] * 0.1,
+        for s, ap, bank, alt, speed, (bp, bq, br) in zip(v_parts._states, v_parts.autopilots, banks, alts, speeds,
+                                                        v_parts.bias):
+            e, a = ap.update(v_parts.dt_s, bank, alt, speed, s[6] + sd[0] * 0.1, s[7] + sd[1] * 0.1,
                              s[9] + bp + sd[2] * 0.1, s[10] + bq + sd[3] * 0.1, s[11] + br + sd[4] * 0.1,
                              s[2] + sd[5] * 0.1, s[5] + sd[6] * 0.1, s[12] + sd[7] * 0.1)[:2]
             mix_elevons(e, a)
 
     def old_io(t):  # fly() without FDM steps, and the fleet arrays from the tuples
-        v_old._read_all([w.fly(0.05, 0.05, 0.5, 0) for w in v_old.wings])
+        v_parts._read_all([w.fly(0.05, 0.05, 0.5, 0) for w in v_parts.wings])
 
     def new_step(t):
         drv.step(*sp[t])
 
-    drv_arrays = FleetDriver(SixDofVehicles(cfg), rows=False)
 
     def new_step_arrays(t):
         drv_arrays.step(*sp[t])
 
-    tuples = [w.sense() for w in drv.v.wings]
+    tuples = [w.sense() for w in dp.v.wings]
 
     def new_sensors_rows(t):
-        drv.sensors.sense_rows(tuples)
+        dp.sensors.sense_rows(tuples)
 
-    sensed_rows = drv.sensors.sense_rows(tuples)
+    sensed_rows = dp.sensors.sense_rows(tuples)
 
     def new_autopilot_rows(t):
         b, a, s = spl[t]
-        drv.autopilot.update_rows(drv.dt, b, a, s, sensed_rows)
+        dp.autopilot.update_rows(dp.dt, b, a, s, sensed_rows)
 
     ell, thl = [0.05] * n, [0.5] * n
 
     def new_io_rows(t):
-        np.array(drv.wings.fly_rows(ell, ell, thl, 0))
+        np.array(dp.wings.fly_rows(ell, ell, thl, 0))
 
     def new_sensors(t):
-        drv.sensors.sense(drv.rows)
+        dp.sensors.sense(dp.rows)
 
-    sense = drv.sensors.sense(drv.rows)
+    sense = dp.sensors.sense(dp.rows)
 
     def new_autopilot(t):
         b, a, s = sp[t]
-        drv.autopilot.update(drv.dt, b, a, s, sense)
+        dp.autopilot.update(dp.dt, b, a, s, sense)
 
     def new_io(t):
-        drv.wings.fly(el, el, th, 0)
+        dp.wings.fly(el, el, th, 0)
 
-    out = {}
-    parts = [("bare_old", bare(runs_old)), ("old_step", old_step), ("bare_new", bare(runs_new)), ("new_step", new_step),
+    parts = [("bare", bare(runs_bare)), ("old_step", old_step), ("new_step", new_step),
              ("new_step_arrays", new_step_arrays), ("new_sensors_rows", new_sensors_rows),
              ("new_autopilot_rows", new_autopilot_rows), ("new_io_rows", new_io_rows),
              ("old_noise", old_noise), ("old_autopilot", old_autopilot), ("old_io", old_io),
              ("new_sensors", new_sensors), ("new_autopilot", new_autopilot), ("new_io", new_io)]
-    for name, f in parts:
-        out[name] = timed(f, ticks) / ticks
-    return out
+    return interleaved(parts, ticks)
 
 
 def run_in_loop(cfg, ticks: int) -> dict[str, float]:
@@ -198,22 +205,24 @@ def run_in_loop(cfg, ticks: int) -> dict[str, float]:
 
     v_old = SixDofVehicles(cfg)
     v_new = SixDofVehicles(cfg)
+    v_bare = SixDofVehicles(cfg)
     for w in v_old.wings:
         wrap(w, "old")
     for w in v_new.wings:
         wrap(w, "new")
     drv = FleetDriver(v_new)
     sp = [setpoints(v_old, t) for t in range(ticks)]
-    t_old = timed(lambda t: v_old.step(*sp[t]), ticks)
-    t_new = timed(lambda t: drv.step(*sp[t]), ticks)
     sub = v_old.substeps
-    runs = [w._fdm.run for w in v_old.wings]
+    runs = [w._fdm.run for w in v_bare.wings]
 
     def bare(t):
         for run in runs:
             for _ in range(sub):
                 run()
-    t_bare = timed(bare, ticks)
+    acc0 = dict(acc)
+    t = interleaved([("old", lambda t: v_old.step(*sp[t])), ("new", lambda t: drv.step(*sp[t])), ("bare", bare)], ticks)
+    t_old, t_new, t_bare = t["old"], t["new"], t["bare"]
+    acc = {k: (acc[k] - acc0[k]) / ticks for k in acc}
     return {"old_total": t_old / t_bare, "old_run": acc["old"] / t_bare, "new_total": t_new / t_bare,
             "new_run": acc["new"] / t_bare}
 
@@ -236,8 +245,8 @@ def main() -> None:
     n, sub = len(cfg.aircraft), int(round(cfg.jsbsim.fdm_rate_hz / cfg.jsbsim.control_rate_hz))
     med = {k: float(np.median([r[k] for r in rows])) for k in rows[0]}
     # ratios to the bare run() taken in the same repeat, then the median over repeats
-    bare = {k: float(np.median([r[k] / (0.5 * (r["bare_old"] + r["bare_new"])) for r in rows])) for k in rows[0]}
-    per_step = 0.5 * (med["bare_old"] + med["bare_new"]) / (n * sub) * 1e6
+    bare = {k: float(np.median([r[k] / (r["bare"]) for r in rows])) for k in rows[0]}
+    per_step = med["bare"] / (n * sub) * 1e6
     print(f"{n} wings, {sub} FDM steps a tick; bare round-robin run(): {per_step:.2f} us per aircraft-step "
           f"(median of {args.repeats})")
     print("per tick, as a multiple of the bare run() of the same tick (median of the per-repeat ratios):")

@@ -27,9 +27,11 @@ LOG_FIELDS = ("pitch_rad", "yaw_rad", "alpha_rad", "elevon_left_rad", "elevon_ri
               "current_a", "voltage_v", "soc", "energy_used_j", "esc_limit", "ground_strike")
 
 
-# from this many wings on, the reads are converted to SI/ENU as arrays (fixed cost of some tens of us)
-# rather than wing by wing in plain floats (about a microsecond each); bench/bench_wing_io.py
-ARRAYS_FROM = 64
+# from this many wings on, "auto" converts the reads to SI/ENU as arrays rather than wing by wing in plain
+# floats. Measured (bench/bench_sixdof_parts.py, bench/bench_wing_io.py) the array form never won by
+# more than the noise: at 100 wings the I/O is bound by the property reads themselves (each wing's
+# nodes are cold after the other wings' run()), not by the conversion. So "auto" stays wing by wing.
+ARRAYS_FROM = 10**9
 
 
 class WingFleet:
