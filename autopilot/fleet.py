@@ -30,8 +30,10 @@ from autopilot.loops import TECS, Autopilot, Gains
 
 G_MPS2 = 9.80665  # as TECS
 
-# below this many wings the plain-float pass is cheaper than the array operations (bench/bench_fleet_autopilot.py)
-SCALAR_BELOW = 16
+# below this many wings the plain-float pass is cheaper than the array operations: measured by
+# bench/bench_fleet_autopilot.py, the array API's numpy backend passes the scalar one between 48 and 64
+# wings (TECS; NumPy's fixed cost per tick is some 50 ufunc calls)
+SCALAR_BELOW = 56
 
 
 @dataclass(frozen=True)
