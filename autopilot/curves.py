@@ -26,7 +26,8 @@ from dataclasses import dataclass
 from typing import NamedTuple, Protocol
 
 import numpy as np
-from scipy.special import ellipe, ellipeinc
+
+# scipy.special (0.3 s to import) only where an ellipse's arc length is needed: a circle run never needs it
 
 TWO_PI = 2.0 * math.pi
 
@@ -234,9 +235,13 @@ class Ellipse(_ClosedCurve):
     def _arc(self, t, a, b):
         """Arc length from the +x vertex to the parametric angle t of (a cos t, b sin t):
         the integral of sqrt(a^2 sin^2 + b^2 cos^2) = b E(t | 1 - a^2/b^2) (scipy takes m < 0)."""
+        from scipy.special import ellipeinc
+
         return b * ellipeinc(t, 1.0 - (a / b) ** 2)
 
     def length_m(self, scale_m=0.0):
+        from scipy.special import ellipe
+
         a, b = self.a_m + scale_m, self.b_m + scale_m
         return 4.0 * b * ellipe(1.0 - (a / b) ** 2)
 
