@@ -12,10 +12,12 @@ two selects (``lo if x < lo else hi if x > hi else x``, whose NaN and signed-zer
 does not share), ``min``/``max`` are selects in Python's argument order, and the cosine and sine of
 the bank come from ``math`` (NumPy's vectorised float64 trigonometry may differ by an ulp).
 
-Two backends with the same arrays in and out: ``numpy`` (array operations, a fixed cost of some tens
-of microseconds a tick whatever the fleet size) and ``scalar`` (the loops inlined into one plain-float
-pass over the wings, about a microsecond or two per wing); ``auto`` takes the scalar pass below
-``SCALAR_BELOW`` wings, where NumPy's per-call overhead costs more than it saves.
+Two backends with the same arrays in and out: ``numpy`` (array operations: a fixed cost of some 50
+NumPy calls a tick, then a fraction of a microsecond per wing) and ``scalar`` (the loops inlined into one
+plain-float pass over the wings, a few microseconds per wing); ``auto`` takes the scalar pass below
+``SCALAR_BELOW`` wings, where NumPy's per-call overhead costs more than it saves. ``update_rows`` is
+the scalar pass on plain floats in and out (no array conversions), for the smallest fleets, whose
+whole tick can stay in plain floats (``AttitudeSensors.sense_rows``, ``WingFleet.fly_rows``).
 """
 
 from __future__ import annotations
