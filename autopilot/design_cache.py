@@ -32,7 +32,7 @@ from autopilot.loops import Gains
 FORMAT = 1  # bump when the stored layout changes
 ENV = "DCFSIM_CACHE_DIR"
 _REPO = Path(__file__).resolve().parents[1]
-_memo: dict[str, tuple] = {}
+_memo: dict = {}  # by key and by the call's arguments
 
 
 def cache_dir() -> Path | None:
@@ -151,12 +151,19 @@ def compute_design(model: str, pack: str, airspeed_mps: float, origin: tuple[flo
 
 def trimmed_design(model: str, pack: str, airspeed_mps: float, origin: tuple[float, float, float],
                    targets: DesignTargets = DesignTargets(), aircraft_dir: Path | str | None = None):
-    """``compute_design``, from the disk cache when it holds this key (and kept in the process)."""
+    """``compute_design``, from the disk cache when it holds this key (and kept in the process: the same
+    arguments again return the same objects without hashing the files again)."""
     from fdm.trim import TrimPoint
 
+    args = (model, pack, float(airspeed_mps), tuple(float(v) for v in origin), targets,
+            None if aircraft_dir is None else str(aircraft_dir))
+    hit = _memo.get(args)
+    if hit is not None:
+        return hit
     key = design_key(model, pack, airspeed_mps, origin, targets, aircraft_dir)
     hit = _memo.get(key)
     if hit is not None:
+        _memo[args] = hit
         return hit
     d = cache_dir()
     path = None if d is None else d / f"design-{key}.json"
@@ -168,13 +175,13 @@ def trimmed_design(model: str, pack: str, airspeed_mps: float, origin: tuple[flo
         except (ValueError, KeyError, TypeError):  # a damaged or foreign file: compute afresh, overwrite
             out = None
         if out is not None:
-            _memo[key] = out
+            _memo[key] = _memo[args] = out
             return out
     out = compute_design(model, pack, airspeed_mps, origin, targets, aircraft_dir)
     if path is not None:
         _write_atomic(path, json.dumps({"format": FORMAT, "key": key, "trim": _to_json(out[0]),
                                         "coefficients": _to_json(out[1]), "gains": _to_json(out[2])}, indent=1))
-    _memo[key] = out
+    _memo[key] = _memo[args] = out
     return out
 
 

@@ -96,3 +96,9 @@ def test_cache_dir_is_never_the_repository(monkeypatch, tmp_path):
     monkeypatch.delenv(design_cache.ENV)
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     assert design_cache.cache_dir() == (tmp_path / "dcfsim").resolve()
+
+
+def test_same_arguments_reuse_the_design_in_the_process(cache):
+    a = design_cache.trimmed_design("wing15", "3S1P", 11.0, ORIGIN)
+    assert design_cache.trimmed_design("wing15", "3S1P", 11, list(ORIGIN)) is a  # the same values, other types
+    assert design_cache.trimmed_design("wing15", "3S1P", 11.5, ORIGIN) is not a
