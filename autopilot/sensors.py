@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from autopilot.fleet import FleetSense
 from fdm.earth import G0_MPS2
 
 _DRAWS_PER_FIX = 4  # east, north, velocity east, velocity north: drawn always, so streams stay aligned
@@ -156,3 +157,56 @@ class Airspeed:
     def read(self, k: int, true_mps: float) -> float:
         w = float(self.rngs[k].standard_normal())  # drawn always: the stream does not depend on the noise level
         return float(true_mps) + self.noise_mps * w
+
+
+# the columns of JSBSimWing.sense() the autopilot reads, in FleetSense's order (phi, theta, p, q, r, up,
+# airspeed, vertical speed): the fdm module's layout, restated here since autopilot must not import fdm
+SENSE_COLUMNS = (6, 7, 9, 10, 11, 2, 5, 12)
+_DRAWS_PER_TICK = 8  # one standard normal per sensed value, drawn always, so the streams stay aligned
+
+
+class AttitudeSensors:
+    """What the autopilot senses of every aircraft: attitude, body rates (plus a constant bias per axis),
+    baro height, airspeed and vertical speed, each the truth plus white noise.
+
+    One generator per aircraft (spawned by the caller from the run's seed and the aircraft's id): it
+    first draws the three rate biases (std rate_bias_radps), then eight standard normals a tick, one per
+    sensed value. ``sense`` takes the rows of the wings' ``sense()`` tuples, (n, 13), and returns the
+    autopilot's ``FleetSense``: value = truth (+ bias) + std * draw, in that order of operations.
+    """
+
+    def __init__(self, rngs: Sequence[np.random.Generator], attitude_noise_rad: float, rate_noise_radps: float,
+                 rate_bias_radps: float, altitude_noise_m: float, airspeed_noise_mps: float,
+                 climb_rate_noise_mps: float) -> None:
+        self.rngs = list(rngs)
+        self.std = np.array([attitude_noise_rad, attitude_noise_rad, rate_noise_radps, rate_noise_radps,
+                             rate_noise_radps, altitude_noise_m, airspeed_noise_mps, climb_rate_noise_mps], dtype=float)
+        # per aircraft (p, q, r) bias, rad/s
+        self.bias = np.array([[rate_bias_radps * b for b in rng.standard_normal(3).tolist()] for rng in self.rngs],
+                             dtype=float).reshape(len(self.rngs), 3)
+        self._noise = _Blocks(self.rngs, _DRAWS_PER_TICK)
+        self._cols = np.array(SENSE_COLUMNS)
+        self._std_list = self.std.tolist()
+        self._bias_list = [tuple(b) for b in self.bias.tolist()]
+
+    def draws(self) -> np.ndarray:
+        """This tick's standard normals, (n, 8) (a view valid until the next call)."""
+        return self._noise.next()
+
+    def sense(self, truth: np.ndarray):
+        """FleetSense of the truth rows (n, 13, JSBSimWing.sense() order), drawing this tick's noise."""
+        x = np.asarray(truth, dtype=float)[:, self._cols]  # a copy: (n, 8) in FleetSense order
+        x[:, 2:5] += self.bias
+        x += self.std * self._noise.next()
+        return FleetSense(*x.T)
+
+    def sense_rows(self, truth) -> list[tuple[float, ...]]:
+        """``sense`` on plain floats, for small fleets: truth, one 13-value row per wing (the wings'
+        ``sense()`` tuples) -> one row per wing in FleetSense's order (``FleetAutopilot.update_rows``)."""
+        sd0, sd1, sd2, sd3, sd4, sd5, sd6, sd7 = self._std_list
+        out = []
+        append = out.append
+        for s, e, (bp, bq, br) in zip(truth, self._noise.next().tolist(), self._bias_list):
+            append((s[6] + sd0 * e[0], s[7] + sd1 * e[1], s[9] + bp + sd2 * e[2], s[10] + bq + sd3 * e[3],
+                    s[11] + br + sd4 * e[4], s[2] + sd5 * e[5], s[5] + sd6 * e[6], s[12] + sd7 * e[7]))
+        return out

@@ -9,17 +9,19 @@ kinematic model would, handed to JSBSim's gust vector; ``source: jsbsim`` flies 
 
 from __future__ import annotations
 
-import functools
 import math
 from typing import ClassVar
 
 import numpy as np
 
-from autopilot.design import DesignTargets, coefficients_from_linear_model, design_gains
-from autopilot.loops import TECS, Autopilot, mix_elevons
+from autopilot.design import DesignTargets
+from autopilot.fleet import FleetAutopilot
+from autopilot.loops import TECS, Autopilot
+from autopilot.sensors import AttitudeSensors
 from experiments.runfile import WIND_VARS, Status, Termination
 from experiments.simulation.streams import Stream, rng_for, seed_sequence
 from experiments.simulation.vehicles.base import build_air, register_vehicle
+from experiments.simulation.vehicles.design_cache import trimmed_design
 from fdm.records import FleetState, WingLog, WingSense
 
 SIXDOF_VARS = {
@@ -40,38 +42,6 @@ SIXDOF_VARS = {
 }
 
 
-@functools.cache
-def trimmed_design(model: str, pack: str, airspeed_mps: float, origin: tuple[float, float, float],
-                   targets: DesignTargets = DesignTargets()):
-    """Level trim, linear model and designed gains at one airspeed (once per process)."""
-    from fdm.jsbsim_wing import GeodeticOrigin, JSBSimWing, WingInit, WingParams
-    from fdm.linmodel import control_matrix, state_matrix
-    from fdm.trim import trim_level
-
-    wing = JSBSimWing(WingParams(model=model, pack=pack, origin=GeodeticOrigin(*origin)), WingInit(), seed=1)
-    tp = trim_level(wing, airspeed_mps)
-    A, B = state_matrix(wing, tp), control_matrix(wing, tp)
-    coeffs = coefficients_from_linear_model(A, B, airspeed_mps, tp.pitch_rad, tp.elevator, tp.throttle, tp.alpha_rad)
-    return tp, coeffs, design_gains(coeffs, targets)
-
-
-class _Noise:
-    """Pre-drawn standard normals in blocks: one generator per aircraft, same draws whatever the rate."""
-
-    def __init__(self, rng: np.random.Generator, width: int, block: int = 4096) -> None:
-        self.rng, self.width, self.block = rng, width, block
-        self._buf = rng.standard_normal((block, width)).tolist()
-        self._i = 0
-
-    def next(self) -> list[float]:
-        if self._i == self.block:
-            self._buf = self.rng.standard_normal((self.block, self.width)).tolist()
-            self._i = 0
-        row = self._buf[self._i]
-        self._i += 1
-        return row
-
-
 @register_vehicle
 class SixDofVehicles:
     """JSBSim wings flown by the Python autopilot on sensed attitude, rates, altitude and airspeed."""
@@ -90,6 +60,7 @@ class SixDofVehicles:
         return f"the control period 1/jsbsim.control_rate_hz ({1.0 / cfg.jsbsim.control_rate_hz:g} s)"
 
     def __init__(self, cfg) -> None:
+        from fdm.jsbsim_fleet import WingFleet
         from fdm.jsbsim_wing import GeodeticOrigin, JSBSimWing, Turbulence, WingParams
         from fdm.trim import wing_init
 
@@ -108,11 +79,8 @@ class SixDofVehicles:
         turb = None if t is None or self.air is not None else Turbulence(t.windspeed_20ft_mps, t.severity_index, t.form)
         max_bank = math.radians(cfg.guidance.max_bank_deg)
         targets = DesignTargets(**cfg.autopilot.design_targets(), control_period_s=1.0 / j.control_rate_hz)
-        self.wings, self.autopilots, self.noise, self.bias, self.gains = [], [], [], [], []  # gains: for inspection
+        self.wings, self.autopilots, self.gains = [], [], []  # per wing: its JSBSim model, loops, gains
         s = cfg.sensors
-        self._sd = (math.radians(s.attitude_noise_deg), math.radians(s.attitude_noise_deg),
-                    math.radians(s.rate_noise_dps), math.radians(s.rate_noise_dps), math.radians(s.rate_noise_dps),
-                    s.altitude_noise_m, s.airspeed_noise_mps, s.climb_rate_noise_mps)
         for a in cfg.aircraft:
             tp, coeffs, gains = trimmed_design(j.aircraft, j.pack, a.airspeed_mps, origin, targets)
             # one JSBSim seed per aircraft id (paired across fleets, as the sensors' streams are), or one for
@@ -127,9 +95,15 @@ class SixDofVehicles:
             if cfg.autopilot.vertical == "tecs":
                 tecs = TECS(gains, coeffs.a_v2, targets.altitude_wn, targets.speed_wn)
             self.autopilots.append(Autopilot(gains, max_bank, tecs))
-            rng = rng_for(cfg.seed, Stream.SENSORS, a.id)  # by id: paired across fleets
-            self.bias.append(tuple(math.radians(s.rate_bias_dps) * b for b in rng.standard_normal(3)))
-            self.noise.append(_Noise(rng, 8))
+        # the fleet's loops, sensors and wings, each one call per control tick over every wing
+        self.autopilot = FleetAutopilot.from_autopilots(self.autopilots)
+        self.sensors = AttitudeSensors([rng_for(cfg.seed, Stream.SENSORS, a.id) for a in cfg.aircraft],  # by id: paired
+                                       math.radians(s.attitude_noise_deg), math.radians(s.rate_noise_dps),
+                                       math.radians(s.rate_bias_dps), s.altitude_noise_m, s.airspeed_noise_mps,
+                                       s.climb_rate_noise_mps)
+        self.fleet = WingFleet(self.wings)
+        # small fleets: plain floats end to end (numpy's per-call cost dominates 3 wings); big ones: arrays
+        self._rows = self.autopilot.backend == "scalar"
         n = self.n
         self._arr = {k: np.zeros(n) for k in ("east_m", "north_m", "up_m", "vel_e_mps", "vel_n_mps", "airspeed_mps",
                                               "heading_e", "heading_n", "bank_rad")}
@@ -141,11 +115,10 @@ class SixDofVehicles:
                                        a["airspeed_mps"], a["heading_e"], a["heading_n"], a["bank_rad"])
         self._extra["alt_sp_m"][:] = [a.alt_m for a in cfg.aircraft]
         self._extra["airspeed_sp_mps"][:] = [a.airspeed_mps for a in cfg.aircraft]
-        self._per_aircraft = list(zip(self.autopilots, self.wings, [nz.next for nz in self.noise], self.bias))
         self._read_all([w.sense() for w in self.wings])
 
-    def _read_all(self, states: list) -> None:
-        """The autopilot's view of every aircraft (WingSense records), and the fleet arrays from it."""
+    def _read_all(self, states) -> None:
+        """Every wing's WingSense (rows of its fields, or an (n, 13) array), and the fleet arrays from it."""
         self._states = states
         c = WingSense(*np.array(states).T)  # one conversion, then row views: cheaper than per-column lists
         a = self._arr
@@ -167,16 +140,15 @@ class SixDofVehicles:
         if self._extras_tick == self._tick:
             return
         self._extras_tick = self._tick
-        rows = [w.log_values() for w in self.wings]
-        cols = np.array([r[:-1] for r in rows]).T
+        logged = self.fleet.log_values()  # (n, 13): the WingLog fields, the strike latch as 1.0 / 0.0
         x = self._extra
-        for name, col in zip(self._EXTRA_COLS, cols):
+        for name, col in zip(self._EXTRA_COLS, logged.T):
             x[name][:] = col
-        for i, w in enumerate(self.wings):
-            x["wind_e_mps"][i], x["wind_n_mps"][i], x["wind_u_mps"][i] = w.wind_enu()
+        x["wind_e_mps"][:], x["wind_n_mps"][:], x["wind_u_mps"][:] = self.fleet.wind_enu().T
         if self._failure is None:
             t = self._tick * self.dt_s
-            for i, (r, s) in enumerate(zip(rows, self._states)):
+            for i, (row, state) in enumerate(zip(logged.tolist(), self._states)):
+                r, s = WingLog(*row[:-1], row[-1] > 0.5), WingSense(*state)
                 ac = self.cfg.aircraft[i].id
                 if r.ground_strike:
                     self._failure = Termination(Status.GROUND_STRIKE, f"aircraft {ac} at t={t:.2f} s")
@@ -203,31 +175,22 @@ class SixDofVehicles:
     def step(self, bank_cmd_rad, alt_sp_m, airspeed_sp_mps) -> None:
         """One control tick: the autopilots act on the state read at its start, then the FDM runs
         its substeps (120 Hz under a 60 Hz autopilot by default)."""
-        dt = self.dt_s
-        sd0, sd1, sd2, sd3, sd4, sd5, sd6, sd7 = self._sd
-        n_sub = self.substeps
-        banks = np.asarray(bank_cmd_rad).tolist()
-        alts, speeds = np.asarray(alt_sp_m).tolist(), np.asarray(airspeed_sp_mps).tolist()
+        dt, n_sub = self.dt_s, self.substeps
         if self.air is not None:  # the air at each aircraft now, held over the tick's FDM steps
             a = self._arr
-            g = self.air.gust(self._tick * dt, a["east_m"], a["north_m"], a["up_m"]).T.tolist()
-            for w, (ge, gn, gu) in zip(self.wings, g):
-                w.set_gust_enu(ge, gn, gu)
-        states = []
-        for s, bank, alt, speed, (ap, w, noise, (bp, bq, br)) in zip(self._states, banks, alts, speeds,
-                                                                   self._per_aircraft):
-            e = noise()
-            elevator, aileron, throttle = ap.update(  # s: the wing's WingSense, e: this tick's noise draws
-                dt, bank, alt, speed,
-                s.roll_rad + sd0 * e[0], s.pitch_rad + sd1 * e[1], s.p_radps + bp + sd2 * e[2],
-                s.q_radps + bq + sd3 * e[3], s.r_radps + br + sd4 * e[4], s.up_m + sd5 * e[5],
-                s.airspeed_mps + sd6 * e[6],
-                s.vel_u_mps + sd7 * e[7],  # climb rate (GPS/baro vertical velocity)
-            )
-            left, right = mix_elevons(elevator, aileron)
-            states.append(w.fly(left, right, throttle, n_sub))
+            self.fleet.set_gust_enu(*self.air.gust(self._tick * dt, a["east_m"], a["north_m"], a["up_m"]))
+        if self._rows:  # sense -> loops and mixing -> FDM, in plain floats
+            banks = np.asarray(bank_cmd_rad).tolist()
+            alts, speeds = np.asarray(alt_sp_m).tolist(), np.asarray(airspeed_sp_mps).tolist()
+            cmds = self.autopilot.update_rows(dt, banks, alts, speeds, self.sensors.sense_rows(self._states))
+            _, _, throttle, left, right = zip(*cmds)
+            states = self.fleet.fly_rows(left, right, throttle, n_sub)
+        else:  # the same over arrays
+            c = self.autopilot.update(dt, np.asarray(bank_cmd_rad, dtype=float), np.asarray(alt_sp_m, dtype=float),
+                                      np.asarray(airspeed_sp_mps, dtype=float), self.sensors.sense(np.array(self._states)))
+            states = self.fleet.fly(c.elevon_left, c.elevon_right, c.throttle, n_sub)
         x = self._extra
-        x["alt_sp_m"][:], x["airspeed_sp_mps"][:] = alts, speeds
+        x["alt_sp_m"][:], x["airspeed_sp_mps"][:] = alt_sp_m, airspeed_sp_mps
         self._tick += 1
         self._read_all(states)
 
