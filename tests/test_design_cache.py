@@ -112,3 +112,14 @@ def test_same_arguments_reuse_the_design_in_the_process(cache):
     a = design_cache.trimmed_design("wing15", "3S1P", 11.0, ORIGIN)
     assert design_cache.trimmed_design("wing15", "3S1P", 11, list(ORIGIN)) is a  # the same values, other types
     assert design_cache.trimmed_design("wing15", "3S1P", 11.5, ORIGIN) is not a
+
+
+def test_a_cache_that_cannot_be_written_costs_nothing_but_time(tmp_path, monkeypatch):
+    blocked = tmp_path / "file"
+    blocked.write_text("not a directory")
+    monkeypatch.setenv(design_cache.ENV, str(blocked / "cache"))  # under a file: every write fails (ENOTDIR)
+    design_cache.clear_memo()
+    targets = DesignTargets(control_period_s=1.0 / 60.0)
+    assert_identical(design_cache.trimmed_design("wing15", "3S1P", 11.0, ORIGIN, targets),
+                     design_cache.compute_design("wing15", "3S1P", 11.0, ORIGIN, targets))
+    design_cache.clear_memo()

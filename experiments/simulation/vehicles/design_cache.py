@@ -173,15 +173,18 @@ def trimmed_design(model: str, pack: str, airspeed_mps: float, origin: tuple[flo
             data = json.loads(path.read_text())
             out = (_from_json(TrimPoint, data["trim"]), _from_json(PlantCoefficients, data["coefficients"]),
                    _from_json(Gains, data["gains"]))
-        except (ValueError, KeyError, TypeError):  # a damaged or foreign file: compute afresh, overwrite
+        except (OSError, ValueError, KeyError, TypeError):  # unreadable, damaged or foreign: compute afresh, overwrite
             out = None
         if out is not None:
             _memo[key] = _memo[args] = out
             return out
     out = compute_design(model, pack, airspeed_mps, origin, targets, aircraft_dir)
     if path is not None:
-        _write_atomic(path, json.dumps({"format": FORMAT, "key": key, "trim": _to_json(out[0]),
-                                        "coefficients": _to_json(out[1]), "gains": _to_json(out[2])}, indent=1))
+        try:  # a cache only saves time: a full or read-only disk costs the next run its second, nothing else
+            _write_atomic(path, json.dumps({"format": FORMAT, "key": key, "trim": _to_json(out[0]),
+                                            "coefficients": _to_json(out[1]), "gains": _to_json(out[2])}, indent=1))
+        except OSError:
+            pass
     _memo[key] = _memo[args] = out
     return out
 
