@@ -9,7 +9,7 @@ Conventions (ENU, angles counter-clockwise from east):
   counter-clockwise (Paparazzi's convention).
 - The feed-forward is the rate of change of the desired course along the actual motion,
   (pd_dot x J p_dot) / |pd_dot|^2 with J the Jacobian of pd_dot. Eq. 5 as printed has this term
-  with the wrong sign (see shared/reference): a unicycle then settles on the wrong radius.
+  with the wrong sign (aircraft/SOURCES.md): a unicycle then settles on the wrong radius.
 - The feedback kd * (m x m_d) is the paper's  kd m^T E m_d, with m the unit ground velocity.
 - Eq. 2 is for unit speed: the bank for a course rate u at ground speed V is atan(V u / g) in size.
   The course rate is counter-clockwise positive (ENU) while bank is positive right wing down, so

@@ -37,7 +37,9 @@ WIND_VARS = {
     "wind_n_mps": ("m s-1", "total wind at the aircraft (steady + gust), north"),
     "wind_u_mps": ("m s-1", "total wind at the aircraft (steady + gust), up"),
 }
-EDGE_ERROR = ("rad", "wrap(B^T theta - z*) per edge")
+EDGE_ERROR = ("rad", "phase error per edge: wrap(theta_tail - theta_head - z*), i.e. wrap(B^T theta - z*)")
+# what a search for "phase" should find: the edge error's other names
+EDGE_ERROR_ALIASES = {"aliases": "phase error, phase_error_rad, z - z*"}
 # variables whose presence means the model holds altitude and airspeed by a loop (the metrics judge it)
 HOLD_VARS = ("alt_sp_m", "airspeed_sp_mps")
 

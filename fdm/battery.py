@@ -20,7 +20,7 @@ import math
 from dataclasses import dataclass, field
 
 # NCR18650B open-circuit voltage per cell versus state of charge (estimate, NCA-typical,
-# shared/reference/flying-wing-data.md); the 0.0 -> 2.50 V point is the datasheet's
+# aircraft/SOURCES.md); the 0.0 -> 2.50 V point is the datasheet's
 # discharge end voltage, added so the table spans the whole SOC range.
 NCR18650B_SOC = (0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
 NCR18650B_OCV_V = (2.50, 3.00, 3.17, 3.30, 3.44, 3.53, 3.61, 3.69, 3.79, 3.88, 3.97, 4.07, 4.18)

@@ -336,3 +336,20 @@ def test_both_models_feel_the_gusts_alike_in_light_turbulence():
         assert sd["kin"][0][i] == pytest.approx(sd["six"][0][i], rel=0.4)
         assert sd["kin"][1][i] == pytest.approx(sd["six"][1][i], rel=0.25)
         assert sd["kin"][2][i] == pytest.approx(sd["six"][2][i], rel=0.25)
+
+
+@pytest.mark.parametrize("severity,knots", [("light", 15.0), ("moderate", 30.0), ("severe", 45.0)])
+def test_severity_sets_w20_per_milspec_unless_given(severity, knots):
+    """MIL-F-8785C's low-altitude model: W20 of 15 / 30 / 45 kt for light / moderate / severe, and sigma_w =
+    0.1 W20 in the field both models fly. (Regression: every severity flew the key's old default, 5 m/s.)"""
+    from experiments.simulation.config import parse_config
+    from experiments.simulation.vehicles import build_air
+
+    base = {"name": "sev", "duration_s": 10.0, "trajectory": {"type": "circle", "radius_m": 30.0},
+            "aircraft": [{"id": 1, "east_m": 30.0, "north_m": 0.0, "alt_m": 50.0, "course_deg": 0.0, "airspeed_mps": 11.0}]}
+    cfg = parse_config({**base, "wind": {"turbulence": {"severity": severity}}})
+    w20 = knots * 1852.0 / 3600.0
+    assert cfg.wind.turbulence.w20_mps == pytest.approx(w20, rel=1e-12)
+    assert build_air(cfg).fields[0].scales.sigma_w_mps == pytest.approx(0.1 * w20, rel=1e-12)
+    given = parse_config({**base, "wind": {"turbulence": {"severity": severity, "windspeed_20ft_mps": 3.0}}})
+    assert given.wind.turbulence.w20_mps == 3.0

@@ -13,7 +13,7 @@ from fdm.jsbsim_wing import JSBSimWing, WingInit, WingParams
 from fdm.linmodel import modes, state_matrix
 from fdm.trim import trim_level, wing_init
 
-# APC 8x6E, UIUC (shared/reference/flying-wing-data.md), typed here as the truth the JSBSim
+# APC 8x6E, UIUC Propeller Data Site (aircraft/SOURCES.md), typed here as the truth the JSBSim
 # propeller file must reproduce.
 J = [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95]
 CT = [0.116, 0.1167, 0.1154, 0.1079, 0.0995, 0.0901, 0.0794, 0.0647, 0.055, 0.045, 0.0387,

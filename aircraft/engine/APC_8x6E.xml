@@ -3,7 +3,7 @@
   APC 8x6E (thin electric) fixed-pitch propeller, 2 blades, 8 in diameter.
   C_THRUST / C_POWER versus advance ratio J = V/(n D): UIUC propeller database,
   APC 8x6E, runs at 5000-6700 rpm pooled (as tabulated in
-  shared/reference/flying-wing-data.md). UIUC, not APC's own PER3 data: APC overstates
+  aircraft/SOURCES.md). UIUC, not APC's own PER3 data: APC overstates
   static CT by about 25 %. Beyond J = 0.95 (the last UIUC point, already just past zero
   thrust) the table continues with the slopes of its last measured segment (J 0.90-0.95:
   dCT/dJ -0.20, dCP/dJ -0.15): an extrapolation, not data. It is what the windmilling

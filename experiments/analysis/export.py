@@ -174,9 +174,9 @@ def export_run(ds: xr.Dataset, name: str, run_dir, path=None) -> Path:
     return exporter.write(ds, path if path is not None else Path(run_dir) / f"{ds.attrs['name']}.{exporter.suffix}")
 
 
-def write_gif(ds: xr.Dataset, path, frame_dt_s: float = 2.0, fps: int = 8, dpi: int = 50, trail_s: float = 15.0) -> Path:
-    """Top view of the aircraft with short trails, one frame per `frame_dt_s` of flight (small and fast:
-    75 frames for a 150 s run, at 50 dpi: 16 times real time)."""
+def write_gif(ds: xr.Dataset, path, frame_dt_s: float = 2.0, fps: int = 8, dpi: int = 80, trail_s: float = 15.0) -> Path:
+    """Top view of the aircraft with short trails, one frame per `frame_dt_s` of flight (75 frames for a
+    150 s run, 360 x 360 px at 80 dpi, the title on two lines so that it fits)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -202,7 +202,7 @@ def write_gif(ds: xr.Dataset, path, frame_dt_s: float = 2.0, fps: int = 8, dpi: 
     ax.set_aspect("equal")
     ax.set_xlabel("east (m)")
     ax.set_ylabel("north (m)")
-    title = ax.set_title("")
+    title = ax.set_title("", fontsize=9)
     faults = json.loads(a.get("faults_json", "[]"))
 
     def draw(i):
@@ -212,8 +212,8 @@ def write_gif(ds: xr.Dataset, path, frame_dt_s: float = 2.0, fps: int = 8, dpi: 
             dot.set_data([e[i, k]], [n[i, k]])
         active = [f["kind"] for f in faults if f["start_s"] <= t[i] and (f["end_s"] is None or t[i] < f["end_s"])]
         engaged = "formation on" if t[i] >= a["engage_s"] else "capture"
-        title.set_text(f"{a['name']} ({a['model']}): t = {t[i]:5.1f} s, {engaged}" + (f", {', '.join(active)}"
-                                                                                   if active else ""))
+        title.set_text(f"{a['name']} ({a['model']})\nt = {t[i]:5.1f} s, {engaged}" + (f", {', '.join(active)}"
+                                                                                     if active else ""))
         return [*lines, *dots, title]
 
     fig.tight_layout()

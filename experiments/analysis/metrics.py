@@ -9,7 +9,10 @@ from __future__ import annotations
 import json
 import math
 
+import warnings
+
 import numpy as np
+import scipy.optimize
 import xarray as xr
 from scipy.spatial import cKDTree
 
@@ -41,12 +44,17 @@ def convergence_time(t: np.ndarray, err: np.ndarray, engage_s: float, tol: float
 
 def measured_rates(ds: xr.Dataset, max_radius_change_m: float, t_from: float | None = None,
                    modes: tuple[np.ndarray, np.ndarray] | None = None) -> list[float | None]:
-    """Exponential rate (1/s) of each edge mode of B^T B, ascending like predicted_rates.
+    """Decay rate (1/s) of each edge mode of B^T B, ascending like predicted_rates.
 
-    Each mode q_i = v_i^T z~ is fitted with a log-linear least-squares line over the longest run of
-    samples after engage where no aircraft is saturated and floor < |q_i| < ceil. `modes`: the
-    (eigenvalues, eigenvectors) to fit, when only some were computed (``edge_modes`` of a big fleet);
-    default all of them.
+    Each mode q_i = v_i^T z~ (signed) is fitted after the last sample at which an aircraft's radius command
+    is saturated (and after t_from, default engage), up to its last sample above the noise floor (three
+    times its RMS over the last quarter of the run). A mode that keeps one sign there is an exponential:
+    log-linear least squares on |q|. A mode that crosses zero is the formation's second-order response
+    through the guidance lag: least squares (scipy's curve_fit, several starts) of A e^{-r t} cos(w t + p).
+    r is the rate. (A log-linear fit over a window of an oscillating |q|, the former method, read its
+    zero crossings as growth: -0.002 1/s on the demo.) None where the mode starts under the floor, the
+    fit fails, or r is not positive. `modes`: the (eigenvalues,
+    eigenvectors) to fit, when only some were computed (``edge_modes`` of a big fleet); default all.
     """
     n_ac = ds.sizes["aircraft"]
     ids = [int(a) for a in ds.aircraft.values]
@@ -63,35 +71,54 @@ def measured_rates(ds: xr.Dataset, max_radius_change_m: float, t_from: float | N
     z = ds.edge_error_rad.values
     unsat = np.all(np.abs(ds.radius_cmd_m.values - reference_radius_m(ds.attrs)) < 0.999 * max_radius_change_m, axis=1)
     engaged = t >= (ds.attrs["engage_s"] if t_from is None else t_from)
+    saturated = np.flatnonzero(engaged & ~unsat)
+    start = saturated[-1] + 1 if saturated.size else int(np.argmax(engaged)) if engaged.any() else t.size
     out: list[float | None] = []
     for i in range(len(lam)):
         if lam[i] < 1e-9:  # a cycle's null mode does not decay
             out.append(None)
             continue
-        q = np.abs(z @ vecs[:, i])
-        # stay above the noise floor: three times the mode's RMS over the last quarter of the run
-        tail = q[engaged][-max(1, engaged.sum() // 4):]
+        q = z @ vecs[:, i]
+        tail = np.abs(q[engaged][-max(1, engaged.sum() // 4):])
         tail = tail[np.isfinite(tail)]
         floor = max(_RATE_FIT_FLOOR_RAD, 3.0 * float(np.sqrt(np.mean(tail * tail)))) if tail.size else _RATE_FIT_FLOOR_RAD
-        ok = engaged & unsat & (q > floor) & (q < _RATE_FIT_CEIL_RAD) & np.isfinite(q)
-        run = _longest_run(ok)
-        if run is None or run[1] - run[0] < _RATE_FIT_MIN_SAMPLES:
+        above = np.flatnonzero(np.isfinite(q[start:]) & (np.abs(q[start:]) > floor))
+        if not above.size or above[0] != 0 or above[-1] + 1 < _RATE_FIT_MIN_SAMPLES:
             out.append(None)
             continue
-        sl = slice(*run)
-        slope = np.polyfit(t[sl], np.log(q[sl]), 1)[0]
-        out.append(float(-slope))
+        sl = slice(start, start + above[-1] + 1)
+        seen = q[start:][above]  # the samples clear of the noise
+        if np.all(seen > 0.0) or np.all(seen < 0.0):  # one sign: an exponential, fitted log-linearly
+            out.append(float(-np.polyfit(t[start:][above], np.log(np.abs(seen)), 1)[0]))
+        else:  # it crosses zero: a decaying oscillation
+            out.append(decay_rate(t[sl] - t[start], q[sl]))
     return out
 
 
-def _longest_run(mask: np.ndarray) -> tuple[int, int] | None:
-    if not np.any(mask):
+def _damped(x, amp, rate, omega, phase):
+    return amp * np.exp(-rate * x) * np.cos(omega * x + phase)
+
+
+def decay_rate(t_s: np.ndarray, q: np.ndarray) -> float | None:
+    """r of the least-squares fit q ~ A e^{-r t} cos(w t + p) (t from 0), the best of several starts; None if
+    every start fails or r <= 0. A pure exponential is fitted exactly (w = 0, p = 0)."""
+    span = float(t_s[-1] - t_s[0]) if t_s.size > 1 else 0.0
+    if not span > 0.0 or not np.all(np.isfinite(q)):
         return None
-    padded = np.concatenate(([False], mask, [False])).astype(np.int8)
-    d = np.diff(padded)
-    starts, ends = np.flatnonzero(d == 1), np.flatnonzero(d == -1)
-    k = int(np.argmax(ends - starts))
-    return int(starts[k]), int(ends[k])
+    best = None
+    for omega0 in (0.0, 2.0 * np.pi / span, 6.0 * np.pi / span, 12.0 * np.pi / span):
+        for phase0 in ((0.0,) if omega0 == 0.0 else (0.0, -np.pi / 2, np.pi / 2)):
+            p0 = [q[0] if omega0 == 0.0 else abs(q[0]) + 1e-12, 1.0 / span, omega0, phase0]
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    popt, _ = scipy.optimize.curve_fit(_damped, t_s, q, p0=p0, maxfev=4000, xtol=1e-12, ftol=1e-12)
+            except (RuntimeError, ValueError, scipy.optimize.OptimizeWarning):
+                continue
+            res = float(np.sum((_damped(t_s, *popt) - q) ** 2))
+            if np.isfinite(res) and (best is None or res < best[0]):
+                best = (res, float(popt[1]))
+    return best[1] if best is not None and best[1] > 0.0 else None
 
 
 def min_separation(ds: xr.Dataset) -> float | None:

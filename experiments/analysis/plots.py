@@ -100,7 +100,8 @@ def plot_trajectories(ds: xr.Dataset, ax=None):
         a["area_center_n_m"] + a["area_radius_m"] * np.sin(th),
         color="tab:red", lw=1.2, ls="--", label="allowed area",
     )
-    ax.plot(*curve_of(ds).points(361), color="k", lw=1.0, label=curve_label(ds))
+    # the target on top of the tracks (that converge onto it), drawn last among the lines
+    ax.plot(*curve_of(ds).points(361), color="k", lw=1.2, ls=(0, (4, 2)), zorder=5, label=curve_label(ds))
     big = _is_big(ds.sizes["aircraft"])
     if big:
         _trails_summary(ax, ds)
@@ -114,7 +115,7 @@ def plot_trajectories(ds: xr.Dataset, ax=None):
     ax.set_xlabel("east (m)")
     ax.set_ylabel("north (m)")
     ax.set_title(f"{a['name']}: trajectories" + ("" if big else " (o start, > end)"))
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, borderaxespad=0.0)  # beside the field, not on it
     ax.grid(alpha=0.3)
     return fig
 
@@ -148,13 +149,14 @@ def plot_phase_errors(ds: xr.Dataset, ax=None):
     _engage_line(ax, ds)
     _shade_faults(ax, ds)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("|phase error| (deg)" if big else "phase error wrap(z - z*) (deg)")
+    # z: the edge's phase difference theta_tail - theta_head, z* its desired value (timeseries.nc: edge_error_rad, in rad)
+    ax.set_ylabel("|phase error| (deg)" if big else "phase error (deg)\nwrap(theta_i - theta_j - z*), edge i-j")
     # the same error as arc length along the curve: theta L / 2 pi
     metres_per_deg = float(curve_of(ds).length_m()) / 360.0
     ax.secondary_yaxis("right", functions=(lambda d: d * metres_per_deg, lambda m: m / metres_per_deg)).set_ylabel(
         "arc length (m)")
-    ax.set_title("phase error over the edges" if big else "phase error per edge")
-    ax.legend(fontsize=8, ncol=2)
+    ax.set_title(("phase error over the edges" if big else "phase error per edge") + " (files: edge_error_rad, rad)")
+    ax.legend(fontsize=8, ncol=2, loc="best")  # where it hides least of the errors
     ax.grid(alpha=0.3)
     return fig
 
@@ -257,14 +259,16 @@ def plot_sixdof(ds: xr.Dataset):
             for k, ac in enumerate(ds.aircraft.values):
                 (line,) = ax.plot(t, f(ds[var].values[:, k]), lw=0.8, label=f"aircraft {ac}")
                 if sp is not None:
-                    ax.plot(t, ds[sp].values[:, k], lw=0.8, ls="--", color=line.get_color())
+                    # on top and darker: a held setpoint lies on its track, and a thin dash under it vanishes
+                    ax.plot(t, ds[sp].values[:, k], lw=1.4, ls=(0, (5, 3)), color="k", alpha=0.55, zorder=4,
+                            label="setpoint" if k == 0 else None)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
         _engage_line(ax, ds)
     axes[0, 0].legend(fontsize=8)
     for ax in axes[-1]:
         ax.set_xlabel("time (s)")
-    fig.suptitle(f"{ds.attrs['name']}: 6-DOF aircraft" + (" (over the fleet)" if big else " (dashed: setpoints)"))
+    fig.suptitle(f"{ds.attrs['name']}: 6-DOF aircraft" + (" (over the fleet)" if big else " (black dashes: setpoints)"))
     return fig
 
 

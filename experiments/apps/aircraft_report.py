@@ -411,7 +411,7 @@ def summary(r: dict) -> str:
     lines.append(f"  endurance {r['endurance_min_3s1p']:.1f} min (3S1P), {r['endurance_min_3s2p']:.1f} min (3S2P); "
                  f"static thrust {r['static_thrust_n']:.2f} N")
     for m in r["modes"]:
-        lines.append(f"  mode {m['name']:12s} {m['real']:8.3f} {m['imag']:+8.3f}j")
+        lines.append(f"  mode {m['name']:12s} {m['real']:8.3f} {m['imag']:+8.3f}j 1/s")
     return "\n".join(lines)
 
 

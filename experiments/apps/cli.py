@@ -24,9 +24,10 @@ class _Parser(argparse.ArgumentParser):
 
 def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="dcfsim", description="Distributed circular formation flight simulator")
+    p.add_argument("--version", action="version", version=f"dcfsim {_version()}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
     run = sub.add_parser("run", help="run one experiment from a YAML config")
-    run.add_argument("config", type=Path)
+    run.add_argument("config", type=Path, help="experiment config (YAML), e.g. experiments/configs/imav2017.yaml")
     run.add_argument("--out", type=Path, required=True, help="output folder")
     run.add_argument(
         "--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
@@ -39,7 +40,7 @@ def _parser() -> argparse.ArgumentParser:
     _live_arguments(run)
     rep = sub.add_parser("aircraft-report", help="trim, performance, endurance and modes of the JSBSim wing")
     rep.add_argument("--model", default="wing15", help="JSBSim model name under aircraft/")
-    rep.add_argument("--out", type=Path, required=True, help="output folder")
+    rep.add_argument("--out", type=Path, default=None, help="output folder (default runs/aircraft-report-MODEL)")
     rep.add_argument("--quiet", action="store_true")
     rp = sub.add_parser("replay", help="stream a saved run (its timeseries.nc) to live outputs, paced in real time")
     rp.add_argument("run_dir", type=Path)
@@ -80,7 +81,7 @@ def _live_outputs(args):
 def _study_parsers(sub) -> None:
     """The study tooling: compare, sweep, plot, export."""
     cmp_ = sub.add_parser("compare", help="run one config with both models; compare.json, overlay plots, report.md")
-    cmp_.add_argument("config", type=Path)
+    cmp_.add_argument("config", type=Path, help="experiment config (YAML), flown by both models")
     cmp_.add_argument("--out", type=Path, required=True, help="output folder")
     cmp_.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                       help="override a config key (as for run)")
@@ -106,6 +107,15 @@ def _study_parsers(sub) -> None:
     fmt.add_argument("--acmi", dest="format", action="store_const", const="acmi", help="--format acmi: RUN_DIR/<name>.acmi")
     fmt.add_argument("--kml", dest="format", action="store_const", const="kml", help="--format kml: RUN_DIR/<name>.kml")
     ex.add_argument("--output", type=Path, default=None, help="file to write instead of the default")
+
+
+def _version() -> str:
+    from importlib import metadata
+
+    try:
+        return metadata.version("dcfsim")
+    except metadata.PackageNotFoundError:
+        return "unknown (not installed)"
 
 
 def _fmt(value, spec, unit="", none="n/a"):
@@ -187,7 +197,8 @@ def cmd_aircraft_report(args) -> int:
     if not (DEFAULT_AIRCRAFT_DIR / args.model / f"{args.model}.xml").is_file():
         print(f"dcfsim: error: --model: no JSBSim model {args.model!r} in {DEFAULT_AIRCRAFT_DIR}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    write_aircraft_report(args.out, model=args.model, quiet=args.quiet)
+    out = args.out if args.out is not None else Path("runs") / f"aircraft-report-{args.model}"
+    write_aircraft_report(out, model=args.model, quiet=args.quiet)
     return EXIT_OK
 
 
@@ -253,6 +264,9 @@ def cmd_sweep(args) -> int:
         return EXIT_BAD_INPUT
     bad = [r for r in result.rows if r.get("status") != "ok"]
     if not args.quiet:
+        from experiments.apps.sweep import table_text
+
+        print(table_text(sweep.keys, result.rows), end="")
         print(f"{len(result.rows)} runs ({result.ran} run now, {result.skipped} already done),"
               f" {len(bad)} not ok -> {args.out / 'summary.csv'}")
     return EXIT_OK if not bad else EXIT_RUN_STOPPED

@@ -343,6 +343,28 @@ def summary_csv(sweep: Sweep, rows: dict[int, dict]) -> str:
     return buf.getvalue()
 
 
+_TABLE_METRICS = (("status", "status", "{}"), ("convergence_time_s", "conv (s)", "{:.1f}"),
+                  ("phase_error_band_rad", "phase band (rad / deg)", None), ("curve_error_band_m", "curve band (m)", "{:.2f}"),
+                  ("energy_used_wh", "energy (Wh)", "{:.3f}"))
+
+
+def table_text(keys: list[str], rows: list[dict]) -> str:
+    """The sweep's table for a terminal: one line a run, its swept values and its main metrics (the full
+    table, every digit, is summary.csv). Phase bands in radians and degrees."""
+    def fmt(name, spec, v):
+        if v is None or v == "":
+            return "-"
+        if name == "phase_error_band_rad":
+            return f"{v:.4f} / {v * 180.0 / math.pi:.2f}"
+        return spec.format(v) if spec and isinstance(v, (int, float)) and not isinstance(v, bool) else str(v)
+
+    head = ["run", *keys, *(label for _, label, _ in _TABLE_METRICS)]
+    body = [[str(r.get("run_id", "")), *(_cell(r.get(k)) for k in keys),
+             *(fmt(n, spec, r.get(n)) for n, _, spec in _TABLE_METRICS)] for r in rows]
+    widths = [max(len(x) for x in col) for col in zip(head, *body)]
+    return "\n".join("  ".join(x.ljust(w) for x, w in zip(line, widths)).rstrip() for line in [head, *body]) + "\n"
+
+
 def read_summary(path) -> list[dict]:
     """summary.csv back as dicts of numbers (empty cells: None)."""
     def parse(v):
@@ -415,7 +437,7 @@ def run_sweep(sweep: Sweep, out_dir, workers: int = 1, dask: str | None = None, 
 PLOT_METRICS = {
     "convergence_time_s": ("convergence time after engage (s)", 1.0),
     "convergence_time_2tol_s": ("convergence to twice the tolerance (s)", 1.0),
-    "phase_error_band_rad": ("steady-state phase-error band (deg)", 180.0 / math.pi),
+    "phase_error_band_rad": ("steady-state phase-error band (deg; summary.csv: rad)", 180.0 / math.pi),
     # the distance to the commanded curve: on a circle the radius-error band, and defined on any curve
     "curve_error_band_m": ("steady-state distance to the curve (m)", 1.0),
     "bank_saturated_s": ("time at the bank limit after engage (s)", 1.0),
@@ -434,7 +456,8 @@ def _x_key(keys: list[str], rows: list[dict]) -> str | None:
 
 
 def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",), title: str | None = None):
-    """Each metric against the swept axis: every seed a point, the mean a line; kinematic beside 6-DOF
+    """Each metric against the swept axis: every seed a point, the median a line with the spread (min to max) a
+    bar; kinematic beside 6-DOF
     (small horizontal offsets so the spreads do not hide each other). A run that never converged is
     drawn as an open marker on the top edge; a run that failed (status not ok: stopped early, or an
     error) as a red cross on the bottom edge, never among the points nor in the mean."""
@@ -481,14 +504,22 @@ def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",
                     if missing > 1:
                         ax.annotate(f"x{missing}", (x + offset, top), textcoords="offset points", xytext=(4, -10),
                                     fontsize=7, color=colour)
-                if got:
+                if got:  # the median: one outlier draws a mean line where no run is
                     means_x.append(x + offset)
-                    means_y.append(float(np.mean(got)))
+                    means_y.append(float(np.median(got)))
+                    ax.vlines(x + offset, min(got), max(got), color=colour, lw=3, alpha=0.25)
             ax.plot(means_x, means_y, "-", color=colour, lw=1.2, label=MODEL_LABELS.get(model, "runs"))
+        if finite:  # a spread under 10 % of the values is drawn within +-5 % of them: 0.1 % must not look like a trend
+            lo, hi = min(finite), max(finite)
+            mid = 0.5 * (lo + hi)
+            if hi - lo < 0.1 * max(abs(lo), abs(hi)):
+                ax.set_ylim(min(lo, mid - 0.05 * abs(mid)), max(top, mid + 0.05 * abs(mid)))
+        ax.ticklabel_format(axis="y", useOffset=False)
         ax.set_xlabel(x_key.replace("wind.speed_mps", "steady wind (m/s)"))
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    axes[0][0].legend(fontsize=8, title="points: seeds; line: mean\nopen at the top: never converged\nred cross: failed runs", title_fontsize=7)
+    axes[0][0].legend(fontsize=8, title="points: seeds; line: median, bar: spread\nopen at the top: never converged\n"
+                      "red cross: failed runs", title_fontsize=7)
     if title:
         fig.suptitle(title)
     fig.tight_layout()

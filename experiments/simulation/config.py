@@ -157,6 +157,11 @@ class FormationConfig(_Strict):
         return self
 
 
+KNOT_MPS = 1852.0 / 3600.0
+# MIL-F-8785C low-altitude model: the wind at 20 ft of each severity (Fig. 10), 15 / 30 / 45 knots
+MILSPEC_W20_MPS = {"light": 15.0 * KNOT_MPS, "moderate": 30.0 * KNOT_MPS, "severe": 45.0 * KNOT_MPS}
+
+
 class TurbulenceConfig(_Strict):
     """MIL-F-8785C Dryden turbulence (docs/turbulence.md).
 
@@ -169,7 +174,9 @@ class TurbulenceConfig(_Strict):
     """
 
     severity: Literal["light", "moderate", "severe"] = "light"
-    windspeed_20ft_mps: NonNegFloat = 5.0
+    # wind speed at 20 ft, which sets the low-altitude intensities (sigma_w = 0.1 W20); default: the
+    # severity's (MIL-F-8785C, Fig. 10: 15, 30 and 45 knots for light, moderate and severe)
+    windspeed_20ft_mps: NonNegFloat | None = None
     form: Literal["milspec", "tustin"] = "milspec"  # JSBSim's filters (source jsbsim)
     correlation: Literal["spatial", "independent", "identical"] = "spatial"
     source: Literal["field", "jsbsim"] = "field"
@@ -193,6 +200,11 @@ class TurbulenceConfig(_Strict):
         if self.height_m is not None and self.height_m > 1000.0 * 0.3048:
             raise ValueError(f"height_m: the low-altitude model holds below 304.8 m (got {self.height_m})")
         return self
+
+    @property
+    def w20_mps(self) -> float:
+        """W20 (m/s): as given, or the severity's."""
+        return self.windspeed_20ft_mps if self.windspeed_20ft_mps is not None else MILSPEC_W20_MPS[self.severity]
 
     @property
     def severity_index(self) -> int:

@@ -12,7 +12,7 @@ from typing import Protocol
 import numpy as np
 import xarray as xr
 
-from experiments.runfile import AIRCRAFT_VARS, EDGE_ERROR
+from experiments.runfile import AIRCRAFT_VARS, EDGE_ERROR, EDGE_ERROR_ALIASES
 
 
 class RowObserver(Protocol):
@@ -77,5 +77,6 @@ class Recorder:
             name: (("time", "aircraft"), self.logs[name][:n], {"units": units, "long_name": long})
             for name, (units, long) in self.vars.items()
         }
-        data_vars["edge_error_rad"] = (("time", "edge"), self.edge_log[:n], {"units": EDGE_ERROR[0], "long_name": EDGE_ERROR[1]})
+        data_vars["edge_error_rad"] = (("time", "edge"), self.edge_log[:n],
+                                       {"units": EDGE_ERROR[0], "long_name": EDGE_ERROR[1], **EDGE_ERROR_ALIASES})
         return xr.Dataset(data_vars, coords={"time": ("time", time_s, {"units": "s"}), **coords}, attrs=attrs)

@@ -129,7 +129,8 @@ def run_attrs(run: Run, termination: Termination, config_yaml: str | None) -> di
         "seed": cfg.seed,
         "status": str(termination),
         "termination": termination.status.value,
-        "dt_s": cfg.step_s,
+        "tick_s": cfg.step_s,  # the run loop's step: dt_s (kinematic) or the control period (JSBSim)
+        "dt_s": cfg.dt_s,  # the config's integration step (the kinematic model's; JSBSim steps at jsbsim.fdm_rate_hz)
         "log_dt_s": cfg.log_dt_s,
         "engage_s": cfg.formation.engage_s,
         "curve_center_e_m": cfg.trajectory.center_en_m[0],
@@ -158,10 +159,13 @@ def run_coords(run: Run) -> dict:
     cfg, consensus = run.cfg, run.consensus
     return {
         "aircraft": ("aircraft", np.array(cfg.ids, dtype=np.int32), {"long_name": "aircraft id"}),
-        "edge": ("edge", np.arange(len(consensus.tail), dtype=np.int32)),
-        "edge_tail": ("edge", np.array([e[0] for e in cfg.graph_edges], dtype=np.int32)),
-        "edge_head": ("edge", np.array([e[1] for e in cfg.graph_edges], dtype=np.int32)),
-        "edge_desired_rad": ("edge", consensus.desired_rad, {"units": "rad"}),
+        "edge": ("edge", np.arange(len(consensus.tail), dtype=np.int32), {"long_name": "edge index of formation.graph.edges"}),
+        "edge_tail": ("edge", np.array([e[0] for e in cfg.graph_edges], dtype=np.int32),
+                      {"long_name": "aircraft id i of edge (i, j): the phase error is theta_i - theta_j - z*"}),
+        "edge_head": ("edge", np.array([e[1] for e in cfg.graph_edges], dtype=np.int32),
+                      {"long_name": "aircraft id j of edge (i, j)"}),
+        "edge_desired_rad": ("edge", consensus.desired_rad,
+                             {"units": "rad", "long_name": "desired phase offset z* of the edge (theta_i - theta_j)"}),
     }
 
 

@@ -78,6 +78,6 @@ def build_air(cfg) -> FleetAir | None:
     t = cfg.wind.turbulence
     if t is None or t.source != "field":
         return None
-    scales = milspec_low_altitude(t.windspeed_20ft_mps, cfg.turbulence_height_m)
+    scales = milspec_low_altitude(t.w20_mps, cfg.turbulence_height_m)
     return FleetAir(scales, cfg.wind.en_mps, t.correlation, len(cfg.aircraft), seed_sequence(cfg.seed, Stream.AIR),
                     t.modes)

@@ -76,7 +76,7 @@ class SixDofVehicles:
         we, wn = cfg.wind.en_mps
         t = cfg.wind.turbulence
         self.air = build_air(cfg)  # the shared field; JSBSim's own turbulence is off with it
-        turb = None if t is None or self.air is not None else Turbulence(t.windspeed_20ft_mps, t.severity_index, t.form)
+        turb = None if t is None or self.air is not None else Turbulence(t.w20_mps, t.severity_index, t.form)
         max_bank = math.radians(cfg.guidance.max_bank_deg)
         targets = DesignTargets(**cfg.autopilot.design_targets(), control_period_s=1.0 / j.control_rate_hz)
         self.wings, self.autopilots, self.gains = [], [], []  # per wing: its JSBSim model, loops, gains
