@@ -47,7 +47,7 @@ def main(argv=None) -> int:
     replay(ds, [out], speed=0)
     th.join(60)
     c = got[0]
-    lat0, lon0 = float(c.globals["ReferenceLatitude"]), float(c.globals["ReferenceLongitude"])
+    lat0 = float(c.globals["ReferenceLatitude"])  # T carries lon and lat as offsets from the reference
     r_m, r_n = radii_of_curvature(lat0)
 
     def local(t):  # T = lon|lat|alt|... as offsets from the reference, degrees
