@@ -211,8 +211,8 @@ def _mavproxy() -> str | None:
     return exe if os.path.exists(exe) else shutil.which("mavproxy.py")
 
 
-def _free_udp_port() -> int:
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+def _free_port(kind=socket.SOCK_DGRAM) -> int:
+    s = socket.socket(socket.AF_INET, kind)
     s.bind(("127.0.0.1", 0))
     port = s.getsockname()[1]
     s.close()
@@ -222,7 +222,7 @@ def _free_udp_port() -> int:
 # skipped only outside CI: the test extra installs MAVProxy, and CI must run this test
 @pytest.mark.skipif(_mavproxy() is None and not os.environ.get("CI"), reason="MAVProxy is not installed (pip install MAVProxy)")
 def test_mavproxy_headless_sees_every_aircraft(ds, tmp_path):
-    port = _free_udp_port()
+    port = _free_port()
     log = tmp_path / "mav.tlog"
     gcs = subprocess.Popen([sys.executable, _mavproxy(), f"--master=udp:127.0.0.1:{port}", "--daemon", "--nowait",
                             "--default-modules=", f"--state-basedir={tmp_path}", f"--logfile={log}"],
@@ -411,14 +411,6 @@ def test_meta_of_a_saved_run_has_ids_and_edges(ds):
     assert m["aircraft_ids"] == [1, 2, 3] and m["edges"] == [(1, 2), (2, 3)] and m["name"] == "imav2017"
 
 
-def _free_tcp_port() -> int:
-    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
 def test_dcfsim_run_live_streams_the_whole_run_and_changes_no_result(tmp_path):
     """`dcfsim run --live tacview:PORT --live mavlink:... --speed 10`: a Tacview client and a pymavlink
     listener see every aircraft up to the last logged time, paced at 10x, and the run's results equal
@@ -428,7 +420,7 @@ def test_dcfsim_run_live_streams_the_whole_run_and_changes_no_result(tmp_path):
     cfg = tmp_path / "short.yaml"
     text = (CONFIGS / "imav2017.yaml").read_text().replace("duration_s: 150.0", "duration_s: 20.0")
     cfg.write_text(text.replace("engage_s: 20.0", "engage_s: 5.0"))
-    port, lst, got = _free_tcp_port(), _Listener(), []
+    port, lst, got = _free_port(socket.SOCK_STREAM), _Listener(), []
 
     def read():  # connect as soon as the run's server listens, then read to the end
         for _ in range(3000):
