@@ -118,3 +118,33 @@ def gvf_bank_on(curve, east_m, north_m, scale_m, vel_e, vel_n, p: GVFParams) -> 
     else:
         omega = turn_rate(curve.evaluate(east_m, north_m, scale_m), vel_e, vel_n, p.direction, p.ke, p.kd, groundspeed)
     return bank_command(omega, groundspeed, p.max_bank_rad)
+
+
+# Paparazzi's ellipse guidance with a = b (its circle): the safe mode's threshold and radius
+SAFE_MODE_MIN_AXIS_M = 1.0  # a semi-axis under this ...
+SAFE_MODE_AXIS_M = 60.0  # ... is replaced by this
+
+
+def paparazzi_axis(a_m):
+    """The semi-axis Paparazzi's ellipse flies for the commanded one: its safe mode turns a < 1 m into 60 m."""
+    a_m = np.asarray(a_m, dtype=float)
+    return np.where(a_m < SAFE_MODE_MIN_AXIS_M, SAFE_MODE_AXIS_M, a_m)
+
+
+def paparazzi_circle_eval(dx, dy, a_m) -> CurveEval:
+    """Paparazzi's normalised ellipse function with a = b: phi = (dx/a)^2 + (dy/a)^2 - 1, its gradient
+    (2 dx / a^2, 2 dy / a^2) and Hessian (2 / a^2) I, after the safe mode."""
+    a = paparazzi_axis(a_m)
+    inv2 = 1.0 / (a * a)
+    xa, ya = dx / a, dy / a
+    return CurveEval(xa * xa + ya * ya - 1.0, 2.0 * dx * inv2, 2.0 * dy * inv2, 2.0 * inv2, 0.0, 2.0 * inv2)
+
+
+def paparazzi_circle_bank(center_e, center_n, a_m, east_m, north_m, vel_e, vel_n, ellipse_ke: float,
+                          p: GVFParams) -> np.ndarray:
+    """Bank command on Paparazzi's circle of semi-axis a_m (R + u_r) with its dimensionless gain ellipse_ke;
+    the same field as the paper's circle with ke = ellipse_ke / a^2: its gain moves with u_r."""
+    ev = paparazzi_circle_eval(east_m - center_e, north_m - center_n, a_m)
+    groundspeed = np.sqrt(vel_e * vel_e + vel_n * vel_n)
+    omega = turn_rate(ev, vel_e, vel_n, p.direction, ellipse_ke, p.kd, groundspeed)
+    return bank_command(omega, groundspeed, p.max_bank_rad)

@@ -77,3 +77,46 @@ class ConsensusLaw:
 
 # config name -> law class; formation.law's allowed values are these keys
 LAWS: dict[str, type[FormationLaw]] = {ConsensusLaw.name: ConsensusLaw}
+
+
+class PaparazziLaw:
+    """Paparazzi's on-board law (its airborne dcf module), as the module computes it.
+
+    Per row, in single precision: e = atan2f(sin(theta_i - theta_j), cos(theta_i - theta_j)) - delta,
+    the angle difference wrapped from the sines and cosines of both phases and the desired offset
+    subtracted after the wrap (e is not wrapped again: beyond pi the aircraft goes the long way round);
+    u = -s k sum_j e, summed in float32 in the rows' order, with no clip (max_radius_change_m is not used;
+    the only bound is the GVF's safe mode). delta here is the module's s sigma.
+
+    What the module does on the air and in its table (int16 phases truncated toward zero, the
+    receiver-clock timeout in integer ms, the four slots, the boot window, the ground's registrations,
+    the broadcast schedule) is the node's: ``formation.paparazzi.PaparazziNode``, named by ``node``.
+    """
+
+    name: ClassVar[str] = "paparazzi"
+    # near the formation (no row's e beyond pi, u_r within the paper's clip) this is the paper's law without
+    # phase prediction: its linear rates hold, and the staleness bias of unpredicted phases (the node predicts
+    # nothing); far from it (the long way round, u_r past the clip, safe mode) neither describes it
+    predictions_apply: ClassVar[bool] = True
+    saturates: ClassVar[bool] = False  # |u_r| is not bounded by max_radius_change_m
+    node: ClassVar[str] = "paparazzi"  # the on-board node that flies it (formation.paparazzi)
+
+    def __init__(self, settings: LawSettings) -> None:
+        self.settings = settings
+        self._factor = np.float32(-settings.direction) * np.float32(settings.gain_m_per_rad)
+
+    def errors(self, theta_i, theta_j, offset_rad) -> np.ndarray:
+        """The module's phase error of each row (rad, float32): not wrapped after the offset."""
+        t1 = np.asarray(theta_i, dtype=np.float32)
+        t2 = np.asarray(theta_j, dtype=np.float32)
+        c1, s1, c2, s2 = np.cos(t1), np.sin(t1), np.cos(t2), np.sin(t2)
+        return np.arctan2(c2 * s1 - s2 * c1, c1 * c2 + s1 * s2) - np.asarray(offset_rad, dtype=np.float32)
+
+    def radius_correction(self, theta_i, theta_j, offset_rad, owner, n: int) -> np.ndarray:
+        total = np.zeros(n, dtype=np.float32)
+        if len(owner):
+            np.add.at(total, np.asarray(owner, dtype=np.intp), self.errors(theta_i, theta_j, offset_rad))
+        return (total * self._factor).astype(np.float64)
+
+
+LAWS[PaparazziLaw.name] = PaparazziLaw

@@ -48,7 +48,8 @@ def test_law_node_and_matrix_form_agree_bit_for_bit(name, direction):
             theta_k[k] = node_theta
             u_node.append(node.periodic(0.0, OwnSense(east, north, 0.0, True, 11.0)).u_r_m)
             assert u_node[-1] == matrix.radius_correction(theta_k)[k]
-        assert all(abs(u) <= 6.0 for u in u_node)
+        if getattr(law, "saturates", True):  # a law that clips keeps |u_r| within max_radius_change_m
+            assert all(abs(u) <= 6.0 for u in u_node)
 
 
 def _small_config(model):

@@ -273,6 +273,8 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         "name": a["name"],
         "seed": int(a["seed"]),
         "formation_mode": a.get("formation_mode", "matrix"),
+        "formation_law": a.get("formation_law", "paper"),
+        "guidance_phi": a.get("guidance_phi", "paper"),
         "n_aircraft": len(ids),
         "duration_s": float(t[-1]) if t.size else 0.0,
         "engage_s": engage,

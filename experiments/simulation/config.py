@@ -108,11 +108,45 @@ class TrajectoryConfig(_Strict):
         return self.curve().smallest_size_m()
 
 
+# --- Paparazzi's flight code (formation.law: paparazzi; guidance.phi: paparazzi) -------------------------
+# Kept in their own classes: the airframe's DCF_* defines and the ground's DCF_REG_TABLE messages.
+
+class DcfRegistrationConfig(_Strict):
+    """One DCF_REG_TABLE message from the ground station, delivered at time_s."""
+
+    time_s: NonNegFloat
+    aircraft: Annotated[int, Field(ge=0, le=255)]  # the ac_id it is for
+    nei_id: Annotated[int, Field(ge=0, le=255)]  # 0: clear the ids of the table
+    desired_sigma_deg: Annotated[float, Field(ge=-3276.8, le=3276.7, allow_inf_nan=False)] = 0.0  # int16 tenths on the air
+
+
+class PaparazziDcfConfig(_Strict):
+    """The dcf module as an airframe sets it (formation.gain_m_per_rad is DCF_GAIN_K; formation.period_s
+    is how often the flight plan calls the task)."""
+
+    timeout_ms: Annotated[int, Field(ge=0, le=65535)] = 1500  # DCF_TIMEOUT (uint16 ms)
+    broadtime_ms: Annotated[int, Field(ge=0, le=65535)] = 200  # DCF_BROADTIME (uint16 ms)
+    max_neighbors: Annotated[int, Field(ge=1, le=255)] = 4  # DCF_MAX_NEIGHBORS
+    boot_s: NonNegFloat = 0.0  # when the autopilots power up (their clocks' zero), in run time
+    # the ground's DCF_REG_TABLE messages; None: each aircraft's graph neighbours registered at boot_s, with
+    # sigma = s z* (the module's equilibrium is wrap(theta_i - theta_j) = s sigma)
+    registrations: list[DcfRegistrationConfig] | None = None
+
+
+GuidancePhi = Literal["paper", "paparazzi"]
+# --- end of Paparazzi's flight code ----------------------------------------------------------------------
+
+
 class GuidanceConfig(_Strict):
     ke: PosFloat = 1.0e-3  # 1/m^2, on phi = dx^2 + dy^2 - R^2
     kd: PosFloat = 0.6  # 1/s (above it the 6-DOF wing's bank swings more and the classic loops slow: configs/imav2017.yaml)
     max_bank_deg: Annotated[float, Field(gt=0.0, lt=85.0)] = 40.0
     rate_hz: PosFloat = 20.0  # GVF task rate (Paparazzi runs it in navigation, 16-20 Hz)
+    # the circle's implicit function: paper (dx^2 + dy^2 - R^2, gain ke) or paparazzi (its ellipse with
+    # a = b = R + u_r: (dx/a)^2 + (dy/a)^2 - 1, gain ellipse_ke, and its safe mode: a < 1 m flies 60 m);
+    # None: paparazzi when formation.law is paparazzi, paper otherwise
+    phi: GuidancePhi | None = None
+    ellipse_ke: PosFloat | None = None  # GVF_ELLIPSE_KE (dimensionless); None: ke R^2, the same gain at u_r = 0
 
 
 class GraphConfig(_Strict):
@@ -143,6 +177,7 @@ class FormationConfig(_Strict):
     phase_quantum_deg: NonNegFloat = 0.1  # theta on the air (Paparazzi: int16 tenths of a degree); 0 = exact
     # required with more than one aircraft and the formation enabled; without it: GVF tracking alone
     graph: GraphConfig | None = None
+    paparazzi: PaparazziDcfConfig | None = None  # law paparazzi only: the module's settings (None: its defaults)
 
     @model_validator(mode="after")
     def _offsets_per_edge(self):
@@ -425,6 +460,36 @@ class Config(_Strict):
             raise ValueError(f"wind.turbulence.height_m: the fleet's mean altitude ({self.turbulence_height_m:g} m) is "
                              "outside the low-altitude model (0-304.8 m): set height_m")
         return self
+
+    @model_validator(mode="after")
+    def _paparazzi_checks(self):
+        f, circle = self.formation, self.trajectory.type == "circle"
+        if f.paparazzi is not None and f.law != "paparazzi":
+            raise ValueError("formation.paparazzi: used by formation.law paparazzi only")
+        if f.law == "paparazzi":
+            if not circle:
+                raise ValueError("formation.law: paparazzi flies a circle only (the module's phase is the polar angle)")
+            if any(not 1 <= a.id <= 255 for a in self.aircraft):
+                raise ValueError("aircraft: formation.law paparazzi needs ids 1..255 (uint8 AC_ID; nei_id 0 clears the table)")
+            known = set(self.ids)
+            for k, r in enumerate(self.dcf.registrations or []):
+                if r.aircraft not in known:
+                    raise ValueError(f"formation.paparazzi.registrations[{k}].aircraft: aircraft id {r.aircraft} is not in aircraft")
+        if self.guidance_phi == "paparazzi" and not circle:
+            raise ValueError("guidance.phi: paparazzi is the module's ellipse with a = b: a circle trajectory only")
+        return self
+
+    @property
+    def dcf(self) -> PaparazziDcfConfig:
+        """formation.paparazzi, or the module's defaults."""
+        return self.formation.paparazzi or PaparazziDcfConfig()
+
+    @property
+    def guidance_phi(self) -> str:
+        """The guidance's implicit function: guidance.phi, or the one that goes with the law."""
+        if self.guidance.phi is not None:
+            return self.guidance.phi
+        return "paparazzi" if self.formation.law == "paparazzi" else "paper"
 
     @property
     def turbulence_height_m(self) -> float:

@@ -29,6 +29,7 @@ from experiments.simulation.streams import Stream, rng_for
 from formation.consensus import RadiusConsensus
 from formation.laws import LAWS, FormationLaw, LawSettings
 from formation.node import FormationNode, NodeSettings, OwnSense
+from formation.paparazzi import PaparazziNode, PaparazziSettings, RegTable, sigma_of_degrees
 from formation.radio import BurstSettings, Radio, RadioSettings
 from formation.staleness import expected_age_s, predicted_bias
 
@@ -184,7 +185,14 @@ class DistributedFormation:
         for (i, j), z in zip(cfg.graph_edges, cfg.desired_phase_rad()):
             neighbours[i][j] = z  # tail: desired theta_i - theta_j = z*
             neighbours[j][i] = -z
-        self.nodes = [FormationNode(a, settings, neighbours[a]) for a in self.ids]
+        self.paparazzi = getattr(self.law, "node", None) == "paparazzi"
+        self._registrations: dict[int, list[RegTable]] = {}
+        if self.paparazzi:  # Paparazzi's dcf module on board, its table set from the ground
+            self.nodes = paparazzi_nodes(cfg, self.law, neighbours)
+            for tick, reg in dcf_registrations(cfg, neighbours):
+                self._registrations.setdefault(tick, []).append(reg)
+        else:
+            self.nodes = [FormationNode(a, settings, neighbours[a]) for a in self.ids]
         self.clock = TaskClock(cfg)
         self.airspeed = Airspeed(cfg.sensors.airspeed_noise_mps, [rng_for(cfg.seed, Stream.AIRSPEED, a) for a in self.ids])
         net = cfg.network
@@ -265,6 +273,8 @@ class DistributedFormation:
     def update(self, tick: int, st) -> None:
         self._state = st
         t = tick * self.cfg.step_s
+        for reg in self._registrations.get(tick, ()):  # the ground station's uplink (not the aircraft radio)
+            self.nodes[self.index[reg.ac_id]].register(reg)
         for msg in self.radio.deliver(tick):
             self.nodes[self.index[msg.dst]].receive(msg, t)
         if not self.cfg.formation.enabled or tick < self.engage_tick:
@@ -285,7 +295,7 @@ class DistributedFormation:
                             float(gps.vel_n_mps[k]))
             )
             self.u_r[k] = out.u_r_m
-            self.target_r[k] = R + out.u_r_m
+            self.target_r[k] = out.radius_m if self.paparazzi else R + out.u_r_m
             self.used[k] = out.used
             if out.outbox:
                 self._send(out.outbox, tick)
@@ -323,7 +333,7 @@ class DistributedFormation:
                 ok = np.isfinite(stamps_at(tasks[b]))
                 ages[(a, b)] = expected_age_s(window[a], tasks[b][ok], stamps_at(tasks[b][ok]), dt,
                                               net.latency_s, net.jitter_s, loss)
-        if f.predict_phase:
+        if f.predict_phase and not self.paparazzi:  # the dcf module predicts nothing
             rate_hat = "exact" if f.phase_rate == "sender" else -cfg.trajectory.direction_sign * cfg.aircraft[0].airspeed_mps / cfg.trajectory.reference_radius_m
         else:
             rate_hat = None
@@ -355,6 +365,28 @@ class DistributedFormation:
                 for (s, d), v in sorted(self.radio.links.items())
             ],
         }
+
+
+def paparazzi_nodes(cfg: Config, law: FormationLaw, neighbours) -> list[PaparazziNode]:
+    """One dcf module per aircraft, with the airframe's settings of the config."""
+    f, d = cfg.formation, cfg.dcf
+    settings = PaparazziSettings(
+        center_en_m=tuple(cfg.trajectory.center_en_m), radius_m=cfg.trajectory.radius_m,
+        direction=cfg.trajectory.direction_sign, gain_m_per_rad=f.gain_m_per_rad, timeout_ms=d.timeout_ms,
+        broadtime_ms=d.broadtime_ms, max_neighbors=d.max_neighbors, boot_s=d.boot_s, law=law)
+    return [PaparazziNode(a, settings) for a in cfg.ids]
+
+
+def dcf_registrations(cfg: Config, neighbours) -> list[tuple[int, RegTable]]:
+    """(tick, DCF_REG_TABLE) of the config's ground station, in the order it sends them; by default each
+    aircraft's graph neighbours at boot, with sigma = s z* in int16 tenths of a degree."""
+    d, s = cfg.dcf, cfg.trajectory.direction_sign
+    if d.registrations is not None:
+        regs = sorted(d.registrations, key=lambda r: r.time_s)  # stable: equal times keep the config's order
+        return [(cfg.ticks(r.time_s), RegTable(r.aircraft, r.nei_id, sigma_of_degrees(r.desired_sigma_deg)))
+                for r in regs]
+    return [(cfg.ticks(d.boot_s), RegTable(a, j, sigma_of_degrees(s * math.degrees(z))))
+            for a in cfg.ids for j, z in neighbours[a].items()]
 
 
 def _not_predicted(law: FormationLaw) -> str:

@@ -145,6 +145,7 @@ def run_attrs(run: Run, termination: Termination, config_yaml: str | None) -> di
         "formation_mode": cfg.formation.mode,
         "formation_law": cfg.formation.law,
         "law_predictions_apply": int(run.formation.law.predictions_apply),
+        "guidance_phi": cfg.guidance_phi,
         "faults_json": faults_json(cfg),
         "messages_json": json.dumps(run.formation.message_summary()),
         "staleness_json": json.dumps(run.formation.staleness()),
