@@ -181,15 +181,27 @@ def main(argv=None) -> int:
     p.add_argument("--report", type=Path, nargs="*", help="print the tables of saved results and stop")
     args = p.parse_args(argv)
     if args.report:
-        rows = [r for f in args.report for r in json.loads(f.read_text())["runs"]]
+        rows = [r for f in args.report for r in (json.loads(f.read_text())["runs"] if f.suffix == ".json" else
+                                                 [json.loads(x) for x in f.read_text().splitlines()])]
         print(table(rows))
         return 0
-    jobs = [(s, d, v, args.model) for s in args.scenarios for v in args.variants for d in range(args.draws)]
+    # draw by draw, every scenario and variant of a draw together: a study cut short stays balanced
+    jobs = [(s, d, v, args.model) for d in range(args.draws) for s in args.scenarios for v in args.variants]
+    rows = []
+    partial = None if args.out is None else args.out.with_suffix(".partial.jsonl")
+    if partial is not None:
+        partial.parent.mkdir(parents=True, exist_ok=True)
+        rows = [json.loads(line) for line in partial.read_text().splitlines()] if partial.exists() else []
+    done = {(r["scenario"], r["draw"], r["variant"], r["model"]) for r in rows}
     with Pool(args.workers) as pool:
-        rows = pool.map(run_one, jobs, chunksize=1)
+        for row in pool.imap(run_one, [j for j in jobs if j not in done], chunksize=1):
+            rows.append(row)
+            if partial is not None:
+                with partial.open("a") as fh:
+                    fh.write(json.dumps(row) + "\n")
     if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(json.dumps({"draws": args.draws, "model": args.model, "runs": rows}, indent=0) + "\n")
+        partial.unlink()
     print(table(rows))
     return 0
 
