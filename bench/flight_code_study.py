@@ -16,8 +16,8 @@ Per run: convergence time at the config's tolerance (0.05 rad) and at 0.1 rad, f
 errors, whether any row entered the long-way region (|wrap(theta_i - theta_j) - delta| > pi, from the true
 phases after engage), whether any commanded radius fell under 1 m (the module's safe mode), and max |u_r|.
 
-    .venv/bin/python bench/flight_code_study.py --draws 50 --workers 2 --out bench/results/flight_code.json
-    .venv/bin/python bench/flight_code_study.py --report bench/results/flight_code.json   # the tables
+    .venv/bin/python bench/flight_code_study.py --draws 50 --workers 2 --out runs/flight_code/flight_code.json
+    .venv/bin/python bench/flight_code_study.py --report runs/flight_code/flight_code.json   # the tables
 """
 
 from __future__ import annotations
