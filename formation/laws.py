@@ -39,10 +39,15 @@ class FormationLaw(Protocol):
 
     ``predictions_apply``: True when the linearised rates V k lambda(B^T B) / R^2 and the staleness
     bias (``formation.staleness``) describe this law near the formation; metrics skip them otherwise.
+    ``saturates``: True when |u_r| <= max_radius_change_m always. ``node``: the on-board node that flies
+    the law, ``"standard"`` (``formation.node.FormationNode``, the paper's Algorithm 1) or ``"paparazzi"``
+    (``formation.paparazzi.PaparazziNode``, the dcf module's table, clock and broadcast).
     """
 
     name: ClassVar[str]
     predictions_apply: ClassVar[bool]
+    saturates: ClassVar[bool]
+    node: ClassVar[str]
 
     def __init__(self, settings: LawSettings) -> None: ...
 
@@ -57,6 +62,8 @@ class ConsensusLaw:
 
     name: ClassVar[str] = "paper"
     predictions_apply: ClassVar[bool] = True
+    saturates: ClassVar[bool] = True
+    node: ClassVar[str] = "standard"
 
     def __init__(self, settings: LawSettings) -> None:
         self.settings = settings

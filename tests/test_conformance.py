@@ -28,6 +28,8 @@ def test_law_node_and_matrix_form_agree_bit_for_bit(name, direction):
     """Five on-board nodes, each told its neighbours' exact phases, give the matrix form's u_r exactly."""
     rng = np.random.default_rng(5)
     law = LAWS[name](LawSettings(direction, 10.0, 6.0))
+    assert law.name == name and isinstance(law.predictions_apply, bool) and isinstance(law.saturates, bool)
+    assert law.node in ("standard", "paparazzi")
     desired = rng.uniform(-math.pi, math.pi, len(EDGES))
     matrix = RadiusConsensus(EDGES, 5, desired, 10.0, 6.0, direction, law=law)
     neighbours = {k: {} for k in range(5)}
@@ -48,7 +50,7 @@ def test_law_node_and_matrix_form_agree_bit_for_bit(name, direction):
             theta_k[k] = node_theta
             u_node.append(node.periodic(0.0, OwnSense(east, north, 0.0, True, 11.0)).u_r_m)
             assert u_node[-1] == matrix.radius_correction(theta_k)[k]
-        if getattr(law, "saturates", True):  # a law that clips keeps |u_r| within max_radius_change_m
+        if law.saturates:  # a law that clips keeps |u_r| within max_radius_change_m
             assert all(abs(u) <= 6.0 for u in u_node)
 
 

@@ -185,7 +185,7 @@ class DistributedFormation:
         for (i, j), z in zip(cfg.graph_edges, cfg.desired_phase_rad()):
             neighbours[i][j] = z  # tail: desired theta_i - theta_j = z*
             neighbours[j][i] = -z
-        self.paparazzi = getattr(self.law, "node", None) == "paparazzi"
+        self.paparazzi = self.law.node == "paparazzi"
         self._registrations: dict[int, list[RegTable]] = {}
         if self.paparazzi:  # Paparazzi's dcf module on board, its table set from the ground
             self.nodes = paparazzi_nodes(cfg, self.law, neighbours)
