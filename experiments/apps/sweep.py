@@ -518,8 +518,8 @@ def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",
         ax.set_xlabel(x_key.replace("wind.speed_mps", "steady wind (m/s)"))
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    axes[0][0].legend(fontsize=8, title="points: seeds; line: median, bar: spread\nopen at the top: never converged\n"
-                      "red cross: failed runs", title_fontsize=7)
+    axes[0][0].legend(fontsize=8, title="points: seeds; line: median; bar: spread\nopen at top: never converged; x: failed",
+                      title_fontsize=7)
     if title:
         fig.suptitle(title)
     fig.tight_layout()
