@@ -44,7 +44,8 @@ def test_sigint_keeps_the_log_and_an_interrupted_summary(tmp_path):
                          # inherits SIGINT ignored, and Python then installs no KeyboardInterrupt handler
                          preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 60
-    while not (out / "config.yaml").exists() and time.monotonic() < deadline:  # written just before the loop
+    # config.yaml is written just before the loop, in the run folder built aside (a hidden sibling)
+    while not list(tmp_path.glob(".o.*.part/config.yaml")) and time.monotonic() < deadline:
         time.sleep(0.05)
     time.sleep(1.5)
     p.send_signal(signal.SIGINT)
@@ -60,6 +61,7 @@ def test_sigint_keeps_the_log_and_an_interrupted_summary(tmp_path):
     assert np.all(np.isfinite(ds.east_m.values)) and np.all(np.isfinite(ds.edge_error_rad.values))
     np.testing.assert_array_equal(np.diff(ds.time.values), 1.0)
     assert not list(out.rglob(".*.tmp")) and not (out / "plots").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["o"]  # moved into place: no staged folder left
 
 
 def test_a_run_too_big_for_memory_is_one_config_error(tmp_path):

@@ -1,8 +1,10 @@
 """The ``dcfsim`` command line.
 
 Exit status: 0 run finished "ok"; 1 the run stopped early (its summary says why, its log is kept);
-2 bad input (one line on stderr naming the field, never a traceback); 130 interrupted (Ctrl-C: a
-``run`` interrupted in its loop keeps its log so far and a summary with status "interrupted").
+2 bad input or a write that failed (one line on stderr naming the field, or the path and the cause,
+never a traceback); 130 interrupted by Ctrl-C (SIGINT), 143 terminated (SIGTERM: ``timeout``, Slurm,
+``docker stop``): a ``run`` interrupted in its loop keeps its log so far and a summary with status
+"interrupted", moved into place as a whole run folder.
 """
 
 from __future__ import annotations
@@ -13,6 +15,27 @@ import warnings
 from pathlib import Path
 
 EXIT_OK, EXIT_RUN_STOPPED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
+EXIT_TERMINATED = 143  # 128 + SIGTERM, as a shell reports a process the signal killed
+
+
+# --- signals: SIGTERM is handled as Ctrl-C is, with its own exit status ---
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where Ctrl-C's KeyboardInterrupt would be: every path that keeps an interrupted
+    run's log (or cleans up after one) handles it alike."""
+
+
+def _on_sigterm(signum, frame):
+    global _TERMINATED
+    _TERMINATED = True
+    raise Terminated()
+
+
+def _interrupt_status(err: BaseException) -> int:
+    return EXIT_TERMINATED if isinstance(err, Terminated) else EXIT_INTERRUPTED
+
+
+_TERMINATED = False  # set when a run ended "interrupted" by SIGTERM (the runner keeps the log either way)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -33,6 +56,7 @@ def _parser() -> argparse.ArgumentParser:
         help="override a config key, e.g. --set formation.gain_m_per_rad=12 --set aircraft.0.alt_m=60",
     )
     run.add_argument("--quiet", action="store_true", help="no progress bar, no summary on stdout")
+    run.add_argument("--overwrite", action="store_true", help="replace the run already in --out (whole)")
     run.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     run.add_argument("--export", dest="exports", action="append", default=[], metavar="FORMAT",
                      help="also write the run in this format beside it (acmi, kml, or a registered one); repeatable")
@@ -87,6 +111,7 @@ def _study_parsers(sub) -> None:
     cmp_.add_argument("--roll-tau", default="match", metavar="SECONDS|match|config",
                       help="kinematic roll lag: fitted to the 6-DOF wing (match, default), the config's, or a value")
     cmp_.add_argument("--quiet", action="store_true")
+    cmp_.add_argument("--overwrite", action="store_true", help="replace the comparison already in --out (whole)")
     sw = sub.add_parser("sweep", help="grid or random sweep over config keys and seeds, resumable")
     sw.add_argument("sweep", type=Path, help="sweep YAML: base, mode, parameters")
     sw.add_argument("--out", type=Path, required=True, help="output folder (runs/, summary.csv, plots/)")
@@ -163,18 +188,25 @@ def cmd_run(args) -> int:
     cfg = _load_config(args)
     if cfg is None:
         return EXIT_BAD_INPUT
+    from experiments.analysis.outputs import check_out
+
+    check_out(args.out, args.overwrite)  # refused before the run (OutputError: one line, 2)
     live = _live_outputs(args)
     if live is None:
         return EXIT_BAD_INPUT
     from experiments.apps.run import run_experiment
     from experiments.runfile import Status
 
+    global _TERMINATED
+    _TERMINATED = False
     summary = run_experiment(cfg, args.out, progress=not args.quiet and sys.stderr.isatty(), plots=not args.no_plots,
-                             keep_on_interrupt=True, exports=tuple(args.exports), observers=live)
+                             keep_on_interrupt=True, exports=tuple(args.exports), observers=live,
+                             overwrite=args.overwrite)
     if summary["status"] == Status.INTERRUPTED.value:
-        print(f"dcfsim: interrupted at t={summary['duration_s']:g} s; log and summary so far -> {args.out}",
+        by = "terminated" if _TERMINATED else "interrupted"
+        print(f"dcfsim: {by} at t={summary['duration_s']:g} s; log and summary so far -> {args.out}",
               file=sys.stderr)
-        return EXIT_INTERRUPTED
+        return EXIT_TERMINATED if _TERMINATED else EXIT_INTERRUPTED
     if not args.quiet:
         print(_one_line(cfg.name, summary, args.out))
     return EXIT_OK if summary["status"] == "ok" else EXIT_RUN_STOPPED
@@ -207,9 +239,12 @@ def cmd_compare(args) -> int:
             print(f"dcfsim: error: --roll-tau: expected match, config or seconds in [0, 10), got {args.roll_tau!r}",
                   file=sys.stderr)
             return EXIT_BAD_INPUT
+    from experiments.analysis.outputs import check_out
     from experiments.apps.compare import compare
 
-    r = compare(cfg, args.out, roll_tau_s=tau, progress=not args.quiet and sys.stderr.isatty())
+    check_out(args.out, args.overwrite)
+    r = compare(cfg, args.out, roll_tau_s=tau, progress=not args.quiet and sys.stderr.isatty(),
+                overwrite=args.overwrite)
     if not args.quiet:
         k, j, h = r["kinematic"], r["jsbsim"], r["histories"]
         print(f"{cfg.name}: convergence kinematic {_fmt(k['convergence_time_s'], '.1f', ' s', 'never')}, 6-DOF"
@@ -245,11 +280,11 @@ def cmd_sweep(args) -> int:
     except SweepError as err:
         print(f"sweep error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    try:
+    try:  # a write that fails is an OutputError: main's one line, 2
         result = run_sweep(sweep, args.out, workers=workers, dask=args.dask,
                            progress=not args.quiet and sys.stderr.isatty(), plots=not args.no_plots)
-    except OSError as err:  # e.g. a Dask scheduler that does not answer
-        print(f"dcfsim: error: --dask: cannot reach {args.dask} ({err})", file=sys.stderr)
+    except SweepError as err:  # e.g. a Dask scheduler that does not answer
+        print(f"sweep error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
     bad = [r for r in result.rows if r.get("status") != "ok"]
     if not args.quiet:
@@ -276,13 +311,15 @@ def cmd_plot(args) -> int:
     ds = _saved_run(args.run_dir)
     if ds is None:
         return EXIT_BAD_INPUT
+    from experiments.analysis.outputs import staged_dir
     from experiments.analysis.plots import write_plots
 
-    written = write_plots(ds, args.run_dir / "plots")
-    if args.gif:
-        from experiments.analysis.export import write_gif
+    with staged_dir(args.run_dir / "plots", replace_any=True) as staged:  # plots/ replaced whole, or kept
+        written = write_plots(ds, staged)
+        if args.gif:
+            from experiments.analysis.export import write_gif
 
-        written.append(write_gif(ds, args.run_dir / "plots" / "animation.gif"))
+            written.append(write_gif(ds, staged / "animation.gif"))
     print(f"{len(written)} plots -> {args.run_dir / 'plots'}")
     return EXIT_OK
 
@@ -322,18 +359,38 @@ _STUDY_COMMANDS = {"compare": cmd_compare, "sweep": cmd_sweep, "plot": cmd_plot,
 
 
 def main(argv=None) -> int:
+    import signal
+
     args = _parser().parse_args(argv)
     warnings.showwarning = _show_warning  # one plain line per warning, no source path
+    previous = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
-        if args.command == "run":
-            return cmd_run(args)
-        if args.command == "aircraft-report":
-            return cmd_aircraft_report(args)
-        if args.command in _STUDY_COMMANDS:
-            return _STUDY_COMMANDS[args.command](args)
-    except KeyboardInterrupt:
-        print("dcfsim: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
+        return _dispatch(args)
+    except KeyboardInterrupt as err:  # Ctrl-C, or SIGTERM (Terminated) outside a run's loop
+        print(f"dcfsim: {'terminated' if isinstance(err, Terminated) else 'interrupted'}", file=sys.stderr)
+        return _interrupt_status(err)
+    except OSError as err:  # a write that failed (OutputError: path and cause), or a file in the way
+        print(f"dcfsim: error: {_os_line(err)}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _os_line(err: OSError) -> str:
+    from experiments.analysis.outputs import OutputError
+
+    if isinstance(err, OutputError) or not err.filename:
+        return str(err)
+    return f"{err.filename}: {err.strerror or err}"
+
+
+def _dispatch(args) -> int:
+    if args.command == "run":
+        return cmd_run(args)
+    if args.command == "aircraft-report":
+        return cmd_aircraft_report(args)
+    if args.command in _STUDY_COMMANDS:
+        return _STUDY_COMMANDS[args.command](args)
     return EXIT_BAD_INPUT
 
 

@@ -20,7 +20,7 @@ import xarray as xr  # noqa: E402
 from experiments.simulation.config import Config, WindConfig  # noqa: E402
 from experiments.analysis.metrics import curve_of  # noqa: E402
 from experiments.analysis.study import history_difference, study_metrics  # noqa: E402
-from experiments.analysis.outputs import read_dataset, save_figure, write_json, write_text  # noqa: E402
+from experiments.analysis.outputs import check_out, read_dataset, save_figure, staged_dir, write_json, write_text  # noqa: E402
 from experiments.runfile import reference_radius_m, saved_config  # noqa: E402
 
 MODELS = ("kinematic", "jsbsim")
@@ -210,15 +210,22 @@ def report_markdown(name: str, result: dict, plots: list[str]) -> str:
 
 
 def compare(cfg: Config, out_dir, roll_tau_s: float | str | None = "match", progress: bool = False,
-            run_plots: bool = True) -> dict:
+            run_plots: bool = True, overwrite: bool = False) -> dict:
     """Fly `cfg` with both models and write compare.json, the overlay plots and report.md to out_dir.
 
     roll_tau_s: "match" fits the kinematic roll lag to the 6-DOF wing; None keeps the config's
-    ``kinematic.roll_tau_s``; a number sets it.
+    ``kinematic.roll_tau_s``; a number sets it. The whole folder (both run folders, kinematic/ and
+    jsbsim/, and the comparison) is built aside and moved into place when complete; out_dir must be
+    new, empty, or (overwrite) hold an earlier comparison, replaced whole.
     """
+    check_out(out_dir, overwrite)
+    with staged_dir(out_dir, overwrite) as staged:
+        return _compare(cfg, staged, roll_tau_s, progress, run_plots)
+
+
+def _compare(cfg: Config, out: Path, roll_tau_s, progress: bool, run_plots: bool) -> dict:
     from experiments.apps.run import run_experiment
 
-    out = Path(out_dir)
     if roll_tau_s == "match":
         tau, source = matched_roll_lag(cfg), "fitted to the 6-DOF wing's bank step"
     elif roll_tau_s is None:

@@ -2,7 +2,9 @@
 
 Owns the order of the outputs: the dataset first (the log is kept even when the run stopped
 early or was interrupted), then the summary computed from it, then the plots drawn from it; and the
-run's timing (``summary.json``'s ``timing``).
+run's timing (``summary.json``'s ``timing``). The folder is built aside (a hidden sibling of the
+output folder) and moved into place whole when it is complete (an interrupted run's too), so that a
+run killed at any point leaves the previous folder or the new one, never the two mixed.
 """
 
 from __future__ import annotations
@@ -12,14 +14,15 @@ from pathlib import Path
 
 from experiments.analysis.export import export_run
 from experiments.analysis.metrics import summarize
-from experiments.analysis.outputs import write_dataset, write_json, write_text
+from experiments.analysis.outputs import check_out, staged_dir, write_dataset, write_json, write_text
 from experiments.runfile import Status
 from experiments.simulation.config import Config, config_to_yaml
 from experiments.simulation.runner import simulate
 
 
 def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = True,
-                   keep_on_interrupt: bool = False, exports: tuple[str, ...] = (), observers=()) -> dict:
+                   keep_on_interrupt: bool = False, exports: tuple[str, ...] = (), observers=(),
+                   overwrite: bool = False) -> dict:
     """Run `cfg` into `out_dir`; returns the summary.
 
     ``timing`` in the summary (seconds, wall clock): ``setup_s`` (vehicles, formation, schedules),
@@ -28,17 +31,27 @@ def run_experiment(cfg: Config, out_dir, progress: bool = False, plots: bool = T
     ``config_dump_s`` (the resolved config to YAML, once). An interrupted run (keep_on_interrupt)
     writes its log so far and its summary, and no plots or exports. ``exports``: formats of
     ``experiments.analysis.export.EXPORTERS`` written beside the run (RUN_DIR/<name>.<suffix>).
-    ``observers``: live outputs told of every logged row (``experiments.simulation.recorder.RowObserver``). The summary is written before the plots
-    (so that a failure in them keeps it) and once more after them with the final timing.
+    ``observers``: live outputs told of every logged row (``experiments.simulation.recorder.RowObserver``).
+
+    ``out_dir`` must be new, an empty folder, or (``overwrite``) a folder holding a run, which is then
+    replaced whole (``experiments.analysis.outputs.staged_dir``); checked before the run starts and
+    again before the move. Nothing reaches ``out_dir`` before the run and its outputs are complete: a
+    failure anywhere (an exception, a full disk: ``OutputError``) leaves what was there before.
     """
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    check_out(out, overwrite)  # before the run, not after an hour of it
     t0 = time.perf_counter()
     config_yaml = config_to_yaml(cfg)
-    write_text(out / "config.yaml", config_yaml)
     t_dump = time.perf_counter() - t0
-    result = simulate(cfg, progress=progress, keep_on_interrupt=keep_on_interrupt, config_yaml=config_yaml,
-                      observers=observers)
+    with staged_dir(out, overwrite) as staged:  # moved into place at the end of the block, whole
+        write_text(staged / "config.yaml", config_yaml)
+        result = simulate(cfg, progress=progress, keep_on_interrupt=keep_on_interrupt, config_yaml=config_yaml,
+                          observers=observers)
+        return _write_run(cfg, staged, result, plots, exports, t_dump)
+
+
+def _write_run(cfg: Config, out: Path, result, plots: bool, exports, t_dump: float) -> dict:
+    """The run's log, summary, plots and exports into the (staged) folder `out`; returns the summary."""
     t1 = time.perf_counter()
     write_dataset(out / "timeseries.nc", result.dataset)
     t2 = time.perf_counter()

@@ -17,13 +17,16 @@ It must never touch the simulation: it calls ``run_experiment`` and reads what a
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import csv
+import errno
 import hashlib
 import io
 import itertools
 import json
 import math
+import shutil
 import sys
 import uuid
 from dataclasses import dataclass, field
@@ -35,7 +38,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from experiments.simulation.config import ConfigError, apply_override, config_to_yaml, parse_config
-from experiments.analysis.outputs import read_dataset, write_json, write_text
+from experiments.analysis.outputs import OutputError, output_error, read_dataset, remove_stale, write_json, write_text
 
 ROW_FILE = "row.json"
 ROW_VERSION = 3  # bump when study_metrics changes: saved runs then get their rows recomputed, not rerun
@@ -185,7 +188,8 @@ def run_one(config_yaml: str, run_dir: str) -> dict:
 
     cfg = parse_config(yaml.safe_load(config_yaml))
     out = Path(run_dir)
-    run_experiment(cfg, out, progress=False, plots=False)
+    # the sweep reruns a run folder it found incomplete or unreadable: it is replaced whole
+    run_experiment(cfg, out, progress=False, plots=False, overwrite=True)
     return _write_row(out, config_hash(config_yaml))
 
 
@@ -194,7 +198,8 @@ def completed_row(run_dir: Path, digest: str) -> dict | None:
 
     A row.json of the current ROW_VERSION is taken as it is. A finished run without one (interrupted
     between summary.json and row.json, or measured by an older version of the study metrics) gets its
-    row recomputed from its saved timeseries.nc, which is what a worker does anyway: same numbers.
+    row recomputed from its saved timeseries.nc, which is what a worker does anyway: same numbers. A
+    run whose timeseries.nc cannot be read (corrupt, cut short, not ours) has to run again.
     """
     run_dir = Path(run_dir)
     try:
@@ -209,7 +214,12 @@ def completed_row(run_dir: Path, digest: str) -> dict | None:
         return None
     if config_hash(saved) != digest or not (run_dir / "summary.json").is_file():
         return None  # summary.json is written after timeseries.nc: without it the run did not finish
-    return _write_row(run_dir, digest)
+    try:
+        return _write_row(run_dir, digest)
+    except OutputError:
+        raise  # the folder cannot be written: the sweep stops with that line
+    except Exception:  # noqa: BLE001 - whatever an unreadable file raises, the run is not done
+        return None
 
 
 def _write_row(run_dir: Path, digest: str) -> dict:
@@ -225,6 +235,7 @@ def _write_row(run_dir: Path, digest: str) -> dict:
 
 def _pool(workers: int):
     import multiprocessing
+    import os
     import threading
     from concurrent.futures import ProcessPoolExecutor
 
@@ -232,14 +243,15 @@ def _pool(workers: int):
     # already imported. Otherwise (a test runner, a notebook with threads) forking could copy a lock held
     # by another thread, so workers fork from a clean forkserver that imported the simulator once.
     if "fork" in multiprocessing.get_all_start_methods() and threading.active_count() == 1:
-        return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork"))
+        return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork"),
+                                   initializer=_worker_init, initargs=(os.getpid(),))
     ctx = multiprocessing.get_context("forkserver")
     ctx.set_forkserver_preload(["experiments.apps.sweep", "experiments.apps.run", "experiments.apps.compare", "experiments.simulation.vehicles"])
-    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init, initargs=(os.getpid(),))
 
 
 def _execute(todo: list[tuple[SweepRun, Path]], workers: int, dask: str | None, progress: bool):
-    """Run the tasks; yields (run, row or None, error or None) as they finish (any order)."""
+    """Run the tasks; yields (run, row or None, exception or None) as they finish (any order)."""
     if not todo:
         return
     if dask is not None:
@@ -250,30 +262,89 @@ def _execute(todo: list[tuple[SweepRun, Path]], workers: int, dask: str | None, 
         try:
             for run, run_dir in todo:
                 try:
-                    yield run, run_one(run.config_yaml, str(run_dir)), None
+                    row = run_one(run.config_yaml, str(run_dir))
                 except Exception as err:  # noqa: BLE001 - one failed run must not stop the sweep
-                    yield run, None, f"{type(err).__name__}: {err}"
+                    yield run, None, err
+                else:
+                    yield run, row, None
                 bar.update()
         finally:
             bar.close()
         return
     from concurrent.futures import as_completed
 
-    with _pool(workers) as pool:
+    pool = _pool(workers)
+    try:
         # submit (and so fork) before the progress bar starts its monitor thread
         futures = {pool.submit(run_one, r.config_yaml, str(d)): r for r, d in todo}
         bar = _bar(len(todo), progress)
         try:
             for fut in as_completed(futures):
                 err = fut.exception()
-                yield futures[fut], (None if err else fut.result()), (f"{type(err).__name__}: {err}" if err else None)
+                yield futures[fut], (None if err else fut.result()), err
                 bar.update()
-        except BaseException:
-            for fut in futures:
-                fut.cancel()
-            raise
         finally:
             bar.close()
+    except BaseException:
+        # stopped (Ctrl-C, SIGTERM, a write error): no queued run starts, the running ones are killed
+        # (their staged folders are removed by the next run into the place), nobody waits for them
+        _kill_pool(pool)
+        raise
+    else:
+        pool.shutdown(wait=True)
+
+
+def _kill_pool(pool) -> None:
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for proc in processes:
+        with contextlib.suppress(Exception):
+            proc.kill()
+    for proc in processes:
+        with contextlib.suppress(Exception):
+            proc.join(timeout=5.0)
+
+
+# --- workers die with their parent, however it dies ------------------------------------------------
+
+_PR_SET_PDEATHSIG = 1
+
+
+def _worker_init(parent_pid: int) -> None:
+    """In each pool worker: the parent's death (even kill -9) kills it at once (Linux prctl
+    PR_SET_PDEATHSIG), and a watchdog thread checks the parent once a second where that is missing (or
+    the parent is a fork server); SIGTERM kills it (no Python handler inherited from the CLI)."""
+    import os
+    import signal
+    import threading
+    import time
+
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    with contextlib.suppress(Exception):
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    ppid = os.getppid()
+
+    def watch() -> None:
+        while True:
+            time.sleep(1.0)
+            if os.getppid() != ppid or not _alive(parent_pid):
+                os._exit(1)
+
+    threading.Thread(target=watch, name="parent-watchdog", daemon=True).start()
+
+
+def _alive(pid: int) -> bool:
+    import os
+
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 def _bar(total: int, progress: bool):
@@ -286,12 +357,17 @@ def _execute_dask(todo, workers, address, bar):
     from distributed import Client, LocalCluster, as_completed
 
     cluster = None
-    if address == "local":
-        # one thread per worker process: a run is pure-Python CPU work that holds the GIL
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
-        client = Client(cluster)
-    else:
-        client = Client(address, timeout="20s")
+    try:
+        if address == "local":
+            # one thread per worker process: a run is pure-Python CPU work that holds the GIL
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+            client = Client(cluster)
+        else:
+            client = Client(address, timeout="20s")
+    except OSError as err:  # a scheduler that does not answer (only here: a write error is not this)
+        if cluster is not None:
+            cluster.close()
+        raise SweepError(f"--dask: cannot reach {address} ({err})") from None
     try:
         # the key names the run on the dashboard; the suffix keeps two sweeps sharing a cluster (or a rerun
         # after a crash) from being handed each other's cached results
@@ -301,8 +377,7 @@ def _execute_dask(todo, workers, address, bar):
         for fut in as_completed(futures):
             run = futures[fut]
             if fut.status == "error":
-                err = fut.exception()
-                yield run, None, f"{type(err).__name__}: {err}"
+                yield run, None, fut.exception()
             else:
                 yield run, fut.result(), None
             bar.update()
@@ -371,11 +446,43 @@ class SweepResult:
     errors: dict[int, str]  # sweep index -> error of a run that raised
 
 
+def _start_folder(sweep: Sweep, out: Path) -> None:
+    """Make `out` the folder of this sweep, resumable: stale temporaries of killed runs are removed;
+    if it held another sweep file, that sweep's summary.csv and plots go first, so that the folder
+    never shows this sweep.yaml beside another sweep's table."""
+    if out.exists() and not out.is_dir():
+        raise OutputError(out, "is a file, not a folder", errno.EEXIST)
+    try:
+        text = sweep.path.read_text()
+    except OSError as err:
+        raise SweepError(f"{sweep.path}: cannot read ({err.strerror})") from None
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        for folder in (out, out / "plots", out / "runs"):
+            remove_stale(folder)
+        if (out / "runs").is_dir():
+            for run_dir in (out / "runs").iterdir():
+                if run_dir.is_dir():
+                    remove_stale(run_dir)
+        previous = out / "sweep.yaml"
+        if previous.is_file() and previous.read_text() != text:
+            (out / "summary.csv").unlink(missing_ok=True)
+            shutil.rmtree(out / "plots", ignore_errors=True)
+    except OSError as err:
+        raise output_error(getattr(err, "filename", None) or out, err) from None
+    write_text(out / "sweep.yaml", text)
+
+
 def run_sweep(sweep: Sweep, out_dir, workers: int = 1, dask: str | None = None, progress: bool = False,
               plots: bool = True) -> SweepResult:
+    """Run the sweep's missing runs into out_dir/runs/<id>/ and write summary.csv (and plots/).
+
+    A run that raises is an error row (tried again by the next sweep); a write that fails (a full
+    disk, a read-only folder: ``OutputError``) stops the sweep: the queued runs never start, the
+    running ones are killed, and the error propagates with its one line.
+    """
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    write_text(out / "sweep.yaml", sweep.path.read_text())
+    _start_folder(sweep, out)
     rows: dict[int, dict] = {}
     todo, seen = [], {}
     for run in sweep.runs:
@@ -392,8 +499,10 @@ def run_sweep(sweep: Sweep, out_dir, workers: int = 1, dask: str | None = None, 
     by_hash: dict[str, dict] = {r["config_hash"]: r for r in rows.values()}
     failed: dict[str, str] = {}
     for run, row, err in _execute(todo, workers, dask, progress):
+        if isinstance(err, OSError):  # the folder, not the run: every run after it would fail alike
+            raise err if isinstance(err, OutputError) else output_error(out / "runs" / run.run_id, err)
         if err is not None:
-            failed[run.config_hash] = err
+            failed[run.config_hash] = f"{type(err).__name__}: {err}"
         else:
             by_hash[run.config_hash] = row
     errors = {}
