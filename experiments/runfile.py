@@ -110,3 +110,41 @@ def curve_center_en_m(attrs) -> tuple[float, float]:
 def saved_config(attrs) -> dict:
     """The resolved config the run was made from, as a plain mapping (its ``config_yaml`` attribute)."""
     return yaml.safe_load(attrs["config_yaml"])
+
+
+# --- a saved run read back: checked before anything draws or exports it (issue 23) ---
+
+# a run's name names files beside the run (RUN_DIR/<name>.acmi): a plain file name, no path in it
+SAFE_NAME = r"[A-Za-z0-9][A-Za-z0-9._+-]{0,99}"
+# attributes every reader relies on (runs saved before curves had their own name carry circle_* ones)
+REQUIRED_ATTRS = ("name", "status", "log_dt_s", "engage_s", "area_center_e_m", "area_center_n_m", "area_radius_m",
+                  "convergence_tol_rad", "config_yaml")
+_LIMIT = 1.0e12  # no logged quantity of a flight comes near it (metres, m/s, radians)
+
+
+def check_saved_run(ds) -> None:
+    """ValueError (one line) unless `ds` reads as a run dcfsim wrote with values a flight can have: a
+    NetCDF from another tool, or one whose bytes were damaged, is refused before it is drawn."""
+    import re
+
+    missing = [v for v in (*AIRCRAFT_VARS, "edge_error_rad") if v not in ds.variables]
+    if "time" not in ds.variables or missing:
+        raise ValueError(f"not a run of dcfsim (no variable {(missing or ['time'])[0]})")
+    attrs = [a for a in REQUIRED_ATTRS if a not in ds.attrs]
+    if attrs:
+        raise ValueError(f"not a run of dcfsim (no attribute {attrs[0]})")
+    if not isinstance(ds.attrs["name"], str) or not re.fullmatch(SAFE_NAME, ds.attrs["name"]):
+        raise ValueError(f"its name {ds.attrs['name']!r} is not a plain file name")
+    t = np.asarray(ds["time"].values, dtype=float)
+    if t.size == 0:
+        raise ValueError("holds no logged row")
+    if not (np.all(np.isfinite(t)) and np.all(np.diff(t) > 0.0)):
+        raise ValueError("corrupt values in time (not finite and increasing)")
+    for name in (*AIRCRAFT_VARS, "edge_error_rad"):
+        v = np.asarray(ds[name].values, dtype=float)
+        finite = v[np.isfinite(v)]
+        if finite.size and np.max(np.abs(finite)) > _LIMIT:
+            raise ValueError(f"corrupt values in {name} (up to {np.max(np.abs(finite)):.3g})")
+    bank = np.asarray(ds["bank_rad"].values, dtype=float)
+    if np.any(np.abs(bank[np.isfinite(bank)]) > np.pi + 1e-9):
+        raise ValueError("corrupt values in bank_rad (beyond +-pi)")

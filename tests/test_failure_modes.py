@@ -457,3 +457,103 @@ def test_an_edited_sweep_file_never_sits_beside_the_old_table(tmp_path, monkeypa
         run_sweep(load_sweep(path), tmp_path / "s", workers=1, plots=False)
     assert (tmp_path / "s" / "sweep.yaml").read_text() == path.read_text()
     assert not (tmp_path / "s" / "summary.csv").exists()  # the old sweep's table is gone with its file
+
+
+# --- 4. inputs that cannot lie: one line each, at load time ----------------------------------------
+
+@pytest.mark.parametrize("assignment,line", [
+    ("log_dt_s=30", "log_dt_s: larger than duration_s (20 s): the log would hold only the start"),
+    ("log_dt_s=0.3", "duration_s: must be a whole multiple of log_dt_s (0.3 s), got 20 (the end of the run would"
+                     " not be logged)"),
+    ("aircraft.0.alt_m=on", "aircraft[0].alt_m: expected a number, got true (YAML reads on/off, yes/no, true/false"
+                            " as booleans)"),
+    ("formation.gain_m_per_rad=yes", "formation.gain_m_per_rad: expected a number, got true (YAML reads on/off,"
+                                     " yes/no, true/false as booleans)"),
+    ("trajectory.center_en_m=[0, off]", "trajectory.center_en_m: expected a number, got [0, false] (YAML reads"
+                                        " on/off, yes/no, true/false as booleans)"),
+    ("formation.timeout_s=0.2", "formation.timeout_s: 0.2 s is below the GPS fix interval (0.25 s at gps.rate_hz 4):"
+                                " every neighbour's phase would be too old to use"),
+    ("formation.graph.edges=[[1, 2], [2, 1]]", "formation.graph.edges[1]: [2, 1] is edges[0] reversed (one edge per pair)"),
+    ("formation.graph.edges=[[1, 2], [1, 2]]", "formation.graph.edges[1]: [1, 2] is edges[0] again (one edge per pair)"),
+    ("aircraft.1.alt_m=-3", "aircraft[1].alt_m: -3 m is not above the ground (the origin's altitude, 0)"),
+    ("aircraft.1.alt_m=0", "aircraft[1].alt_m: 0 m is not above the ground (the origin's altitude, 0)"),
+    ("aircraft.2.airspeed_mps=1e9", "aircraft[2].airspeed_mps: 1e+09 m/s is beyond any small fixed wing (at most 100)"),
+    ("trajectory.radius_m=1e-6", "trajectory: its smallest radius or semi-axis (1e-06 m) is under 1 m"),
+    ("name=../../x", "name: '../../x' is not a plain file name (letters, digits, '.', '_', '+', '-'; starting with a"
+                     " letter or digit; at most 100)"),
+])
+@pytest.mark.parametrize("model", ["kinematic", "jsbsim"])
+def test_inputs_that_would_run_and_report_nonsense_are_one_config_error(tmp_path, capsys, assignment, line, model):
+    assert main(["run", str(IMAV), "--out", str(tmp_path / "o"), "--set", "duration_s=20", "--set", f"model={model}",
+                 "--set", assignment, "--quiet"]) == 2
+    assert _one_line(capsys.readouterr().err) == f"config error: {line}"
+    assert not (tmp_path / "o").exists()
+
+
+def test_the_shipped_configs_pass_the_checks_without_a_warning():
+    import warnings
+
+    from experiments.simulation.config import load_config
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for path in sorted(CONFIGS.glob("*.yaml")):
+            for model in ("kinematic", "jsbsim"):
+                load_config(path, [f"model={model}"])
+
+
+def test_legal_but_odd_inputs_warn(tmp_path):
+    from experiments.simulation.config import load_config
+
+    with pytest.warns(UserWarning, match=r"aircraft: 1 and 2 start 0 m apart \(under 1 m\)"):
+        load_config(IMAV, ["aircraft.1.east_m=0", "aircraft.0.east_m=0", "aircraft.1.north_m=0", "aircraft.0.north_m=0",
+                           "aircraft.1.alt_m=50", "aircraft.0.alt_m=50"])
+    with pytest.warns(UserWarning, match=r"trajectory: its smallest radius \(5 m\) is tighter than the turn radius"):
+        load_config(IMAV, ["trajectory.radius_m=5", "formation.max_radius_change_m=2"])
+
+
+def test_a_binary_config_is_one_line(tmp_path):
+    path = tmp_path / "c.yaml"
+    path.write_bytes(b"name: x\n\xff\xfe\x00\x01 binary")
+    r = _cli("run", path, "--out", tmp_path / "o")
+    assert r.returncode == 2
+    assert _one_line(r.stderr) == f"config error: {path}: not a text file (byte 8 is not UTF-8)"
+
+
+@pytest.fixture(scope="module")
+def saved_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("saved") / "r"
+    assert main(["run", str(IMAV), "--out", str(out), "--set", "duration_s=20", "--quiet", "--no-plots"]) == 0
+    return out
+
+
+def test_plot_and_export_refuse_a_file_they_did_not_write(tmp_path, capsys):
+    import xarray as xr
+
+    (tmp_path / "r").mkdir()
+    xr.Dataset({"x": (("t",), np.arange(3.0))}).to_netcdf(tmp_path / "r" / "timeseries.nc", engine="h5netcdf")
+    for command in (["plot", str(tmp_path / "r")], ["export", str(tmp_path / "r"), "--acmi"]):
+        assert main(command) == 2
+        assert _one_line(capsys.readouterr().err) == (
+            f"dcfsim: error: {tmp_path / 'r' / 'timeseries.nc'}: not a run of dcfsim (no variable east_m)")
+    assert sorted(p.name for p in (tmp_path / "r").iterdir()) == ["timeseries.nc"]
+
+
+@pytest.mark.parametrize("var,value", [("east_m", 1.7e308), ("bank_rad", 4.0), ("phase_rad", -3e200)])
+def test_plot_and_export_refuse_corrupt_values(tmp_path, capsys, saved_run, var, value):
+    import shutil
+
+    run = tmp_path / "r"
+    shutil.copytree(saved_run, run)
+    nc = run / "timeseries.nc"
+    raw = nc.read_bytes()
+    values = read_dataset(nc)[var].values
+    block = np.ascontiguousarray(values[40:44]).tobytes()  # a few samples in the middle of the file
+    assert raw.count(block) == 1
+    bad = np.full(values[40:44].shape, value, dtype=values.dtype).tobytes()
+    nc.write_bytes(raw.replace(block, bad))
+    for command in (["plot", str(run)], ["export", str(run), "--acmi"]):
+        assert main(command) == 2
+        line = _one_line(capsys.readouterr().err)
+        assert line.startswith(f"dcfsim: error: {nc}: corrupt values in {var}"), line
+    assert not (run / "plots").exists() and not (run / "imav2017.acmi").exists()

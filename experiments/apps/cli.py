@@ -299,12 +299,20 @@ def _saved_run(run_dir: Path):
         print(f"dcfsim: error: {run_dir}: no timeseries.nc (not a run folder)", file=sys.stderr)
         return None
     from experiments.analysis.outputs import read_dataset
+    from experiments.runfile import check_saved_run
 
     try:
-        return read_dataset(nc)
-    except (OSError, ValueError) as err:
-        print(f"dcfsim: error: {nc}: cannot read ({err})", file=sys.stderr)
+        ds = read_dataset(nc)
+    except Exception as err:  # noqa: BLE001 - whatever a damaged or foreign file raises: one line
+        print(f"dcfsim: error: {nc}: cannot read ({str(err).splitlines()[0] if str(err) else type(err).__name__})",
+              file=sys.stderr)
         return None
+    try:
+        check_saved_run(ds)
+    except ValueError as err:
+        print(f"dcfsim: error: {nc}: {err}", file=sys.stderr)
+        return None
+    return ds
 
 
 def cmd_plot(args) -> int:

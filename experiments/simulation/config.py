@@ -11,9 +11,12 @@ wind *from*); inside, every angle is ENU, counter-clockwise from east.
 from __future__ import annotations
 
 import difflib
+import json
 import math
+import re
 import types
 import typing
+import warnings
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -23,6 +26,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 from autopilot.curves import CURVES
 from experiments.simulation.vehicles import VEHICLES
 from formation.laws import LAWS
+from experiments.runfile import SAFE_NAME
 
 PosFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 NonNegFloat = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
@@ -55,6 +59,29 @@ def check_registered(field: str, name: str, registry, what: str) -> None:
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+    # --- strict numbers (issue 23): YAML's on/yes/true is not 1.0 in a number field ---
+    @model_validator(mode="before")
+    @classmethod
+    def _no_booleans_for_numbers(cls, data):
+        if not isinstance(data, dict):
+            return data
+        for key, value in data.items():
+            field = cls.model_fields.get(key) if isinstance(key, str) else None
+            if field is None or _admits_bool(field.annotation):
+                continue
+            items = value if isinstance(value, (list, tuple)) else [value]
+            items = [w for v in items for w in (v if isinstance(v, (list, tuple)) else [v])]
+            if any(isinstance(v, bool) for v in items):
+                raise ValueError(f"{key}: expected a number, got {json.dumps(value)}"
+                                 " (YAML reads on/off, yes/no, true/false as booleans)")
+        return data
+
+
+def _admits_bool(annotation) -> bool:
+    if annotation is bool:
+        return True
+    return any(_admits_bool(arg) for arg in typing.get_args(annotation))
 
 
 _SHAPE_KEYS = ("radius_m", "semi_axes_m", "straight_m")  # the trajectory keys of the built-in curves
@@ -359,6 +386,14 @@ class SensorsConfig(_Strict):
     altitude_noise_m: NonNegFloat = 0.3  # baro
     climb_rate_noise_mps: NonNegFloat = 0.15  # vertical speed (GPS/baro), used by the TECS
 
+MAX_AIRSPEED_MPS = 100.0  # sanity bounds (issue 23): errors beyond them, warnings near them
+MIN_CURVE_SIZE_M = 1.0
+MIN_SEPARATION_M = 1.0
+
+# a run's name names files (RUN_DIR/<name>.acmi, plots' titles): a safe file name, no path in it
+NAME_PATTERN = SAFE_NAME  # the saved run's format (experiments.runfile) says what a name may be
+
+
 class Config(_Strict):
     name: str = Field(min_length=1)
     seed: Annotated[int, Field(ge=0)] = 0
@@ -425,6 +460,59 @@ class Config(_Strict):
             raise ValueError(f"wind.turbulence.height_m: the fleet's mean altitude ({self.turbulence_height_m:g} m) is "
                              "outside the low-altitude model (0-304.8 m): set height_m")
         return self
+
+    # --- inputs that would run and report nonsense (issue 23): rejected at load time, one line each ---
+    @model_validator(mode="after")
+    def _sane(self):
+        if not re.fullmatch(NAME_PATTERN, self.name):
+            raise ValueError(f"name: {self.name!r} is not a plain file name (letters, digits, '.', '_', '+', '-';"
+                             " starting with a letter or digit; at most 100)")
+        if self.log_dt_s > self.duration_s:
+            raise ValueError(f"log_dt_s: larger than duration_s ({self.duration_s:g} s): the log would hold only the start")
+        ratio = self.duration_s / self.log_dt_s
+        if abs(ratio - round(ratio)) > 1e-9 * ratio:
+            raise ValueError(f"duration_s: must be a whole multiple of log_dt_s ({self.log_dt_s:g} s), got"
+                             f" {self.duration_s:g} (the end of the run would not be logged)")
+        f, fix_s = self.formation, 1.0 / self.gps.rate_hz
+        if (f.enabled and f.mode == "distributed" and self.graph_edges and self.sensors.navigation == "gps"
+                and f.timeout_s < fix_s):
+            raise ValueError(f"formation.timeout_s: {f.timeout_s:g} s is below the GPS fix interval ({fix_s:g} s at"
+                             f" gps.rate_hz {self.gps.rate_hz:g}): every neighbour's phase would be too old to use")
+        seen: dict[frozenset, int] = {}
+        for k, (i, j) in enumerate(self.graph_edges):
+            key = frozenset((i, j))
+            if key in seen:
+                m = seen[key]
+                again = "again" if self.graph_edges[m] == (i, j) else "reversed"
+                raise ValueError(f"formation.graph.edges[{k}]: [{i}, {j}] is edges[{m}] {again} (one edge per pair)")
+            seen[key] = k
+        for k, a in enumerate(self.aircraft):
+            if a.alt_m <= 0.0:
+                raise ValueError(f"aircraft[{k}].alt_m: {a.alt_m:g} m is not above the ground (the origin's altitude, 0)")
+            if a.airspeed_mps > MAX_AIRSPEED_MPS:
+                raise ValueError(f"aircraft[{k}].airspeed_mps: {a.airspeed_mps:g} m/s is beyond any small fixed wing"
+                                 f" (at most {MAX_AIRSPEED_MPS:g})")
+        if self.trajectory.smallest_size_m() < MIN_CURVE_SIZE_M:
+            raise ValueError(f"trajectory: its smallest radius or semi-axis ({self.trajectory.smallest_size_m():g} m)"
+                             f" is under {MIN_CURVE_SIZE_M:g} m")
+        self._warn_odd()
+        return self
+
+    def _warn_odd(self) -> None:
+        """Legal but odd: a curve tighter than the fastest aircraft can turn, aircraft starting together."""
+        v = max(a.airspeed_mps for a in self.aircraft)
+        turn_m = v * v / (9.80665 * math.tan(math.radians(self.guidance.max_bank_deg)))
+        if self.trajectory.smallest_size_m() < turn_m:
+            warnings.warn(f"trajectory: its smallest radius ({self.trajectory.smallest_size_m():g} m) is tighter than"
+                          f" the turn radius at {v:g} m/s and the {self.guidance.max_bank_deg:g} deg bank limit"
+                          f" ({turn_m:.3g} m): the aircraft cannot hold it", stacklevel=2)
+        pos = [(a.id, a.east_m, a.north_m, a.alt_m) for a in self.aircraft]
+        if len(pos) <= 50:  # pairs: cheap for the fleets a person writes by hand
+            for x, (i, e1, n1, u1) in enumerate(pos):
+                for j, e2, n2, u2 in pos[x + 1:]:
+                    if math.dist((e1, n1, u1), (e2, n2, u2)) < MIN_SEPARATION_M:
+                        warnings.warn(f"aircraft: {i} and {j} start {math.dist((e1, n1, u1), (e2, n2, u2)):.3g} m"
+                                      f" apart (under {MIN_SEPARATION_M:g} m)", stacklevel=2)
 
     @property
     def turbulence_height_m(self) -> float:
@@ -570,9 +658,11 @@ def load_config(path, overrides=()) -> Config:
     """Read, override and validate a YAML config; every failure is a ConfigError."""
     path = Path(path)
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as err:
         raise ConfigError(f"{path}: cannot read ({err.strerror})") from None
+    except UnicodeDecodeError as err:
+        raise ConfigError(f"{path}: not a text file (byte {err.start} is not UTF-8)") from None
     try:
         data = yaml_load(text)
     except yaml.YAMLError as err:
