@@ -43,7 +43,7 @@ def main() -> None:
     print(f"{args.n} aircraft ({args.mode}, binary tree), {args.duration:g} s; config {path.stat().st_size / 1e6:.1f} MB")
 
     t0 = time.perf_counter()
-    r = subprocess.run([sys.executable, "-m", "experiments.apps.cli", "run", str(path), "--out", str(work / "cli"), "--quiet"],
+    r = subprocess.run([sys.executable, "-m", "experiments.apps.cli", "run", str(path), "--out", str(work / "cli"), "--quiet", "--overwrite"],
                        capture_output=True, text=True)
     e2e = time.perf_counter() - t0
     if r.returncode != 0:
@@ -55,7 +55,7 @@ def main() -> None:
     check_run_size(cfg)
     config_s = time.perf_counter() - t0
     t0 = time.perf_counter()
-    s = run_experiment(cfg, work / "inproc")
+    s = run_experiment(cfg, work / "inproc", overwrite=True)  # --keep: a rerun replaces the folders
     run_s = time.perf_counter() - t0
     t = s["timing"]
     steps = cfg.ticks(cfg.duration_s) * args.n

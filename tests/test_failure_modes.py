@@ -95,6 +95,18 @@ def test_overwrite_replaces_the_folder_whole_reading_the_config_it_replaces(tmp_
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r"]  # nothing left aside
 
 
+def test_compare_into_a_folder_holding_a_comparison_is_refused_before_it_flies(tmp_path):
+    out = tmp_path / "c"
+    (out / "kinematic").mkdir(parents=True)
+    (out / "compare.json").write_text("{}")
+    t0 = time.monotonic()
+    r = _cli("compare", IMAV, "--out", out, "--quiet")
+    assert r.returncode == 2
+    assert _one_line(r.stderr) == f"dcfsim: error: {out}: already holds a run; pass --overwrite to replace it"
+    assert time.monotonic() - t0 < 60  # refused at once, not after two runs
+    assert (out / "compare.json").read_text() == "{}"
+
+
 def test_a_run_killed_at_any_point_leaves_the_previous_folder_or_the_new_one(tmp_path):
     """kill -9 at a spread of moments (setup, loop, NetCDF, summary, plots, the move): the folder is
     always one whole run, the old one or the new one; the next run into the place removes what the
