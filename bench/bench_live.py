@@ -1,42 +1,96 @@
 """Cost of the live outputs, and the pacing error.
 
-1. Cost at --speed 0 on a 100-aircraft kinematic run (the chain of bench_kinematic.py): the run's loop
-   time per logged frame (what producing a frame costs) against the time the live outputs take per
-   frame when the saved run is streamed to them as fast as possible, with one Tacview client reading
-   (our own, in another process) and MAVLink going to a UDP port that nobody reads. Ratio in one run.
-2. Pacing at --speed 1: a shortened run replayed at wall-clock pace (through the outputs); the
-   error is (wall elapsed - simulated elapsed) / simulated elapsed.
+1. Cost at --speed 0: the wall time of the whole `simulate` with the live outputs (Tacview with one
+   client connected and reading, MAVLink at 10 Hz to a listener) over the same run without them, in
+   paired repeats taken in one run (the order within a pair alternates); median and range of the
+   ratio. Two runs: a 100-aircraft kinematic fleet (the chain of bench_kinematic.py) and imav2017's
+   three wings in 6-DOF (model=jsbsim). The client and the listener are processes of their own that
+   read everything sent and throw it away (a viewer's own drawing is not the simulator's cost); they
+   say what they got, so a stream that lost frames shows.
+2. Pacing at --speed 1: imav2017 (kinematic, its full 150 s) streamed live to both outputs with the
+   client and listener reading; the error is (wall - simulated) / simulated between the first and
+   the last frame sent.
 
-    python bench/bench_live.py [--quick] [--pace-s 30]
+    python bench/bench_live.py [--quick] [--repeats 5] [--no-pace] [--in-process]
 """
 
 from __future__ import annotations
 
 import argparse
 import socket
+import statistics
+import subprocess
 import sys
 import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import numpy as np  # noqa: E402
-
 from bench_kinematic import fleet_config  # noqa: E402
-from experiments.simulation.config import parse_config  # noqa: E402
-from experiments.analysis.live import Pacer, meta_of  # noqa: E402
+from experiments.analysis.live import Paced  # noqa: E402
 from experiments.analysis.live.mavlink import MavlinkOutput  # noqa: E402
-from experiments.analysis.live.replay import row_variables  # noqa: E402
 from experiments.analysis.live.tacview import TacviewOutput  # noqa: E402
+from experiments.simulation.config import load_config, parse_config  # noqa: E402
 from experiments.simulation.runner import simulate  # noqa: E402
 
+ROOT = Path(__file__).resolve().parent.parent
+IMAV = ROOT / "experiments" / "configs" / "imav2017.yaml"
 
-def _free_udp_port() -> int:
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
+# A Tacview client that does the handshake and reads to the end, again and again (one line per stream:
+# frames and bytes), and a UDP listener that reads every datagram (bytes, at the end).
+_READER = r"""
+import socket, sys, time
+from experiments.analysis.live.tacview import client_handshake
+port = int(sys.argv[1])
+while True:
+    try:
+        s = socket.create_connection(("127.0.0.1", port), timeout=60)
+    except OSError:
+        time.sleep(0.002)
+        continue
+    try:
+        s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1 << 22)
+        buf = b""
+        while b"\0" not in buf:
+            c = s.recv(4096)
+            if not c:
+                raise OSError("closed in the handshake")
+            buf += c
+        s.sendall(client_handshake("bench reader"))
+    except OSError:  # a listener on its way out: try again
+        s.close()
+        time.sleep(0.002)
+        continue
+    frames = buf.count(b"\n#")
+    total, tail = 0, b""
+    while True:
+        try:
+            c = s.recv(1 << 20)
+        except OSError:
+            break
+        if not c:
+            break
+        total += len(c)
+        frames += (tail + c).count(b"\n#")
+        tail = c[-1:]
     s.close()
-    return port
+    print(frames, total, flush=True)
+"""
+_LISTENER = r"""
+import socket, sys, threading
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1 << 22)
+s.bind(("127.0.0.1", 0))
+print(s.getsockname()[1], flush=True)
+got = [0, 0]
+def run():
+    while True:
+        d = s.recv(65536)
+        got[0] += 1; got[1] += len(d)
+threading.Thread(target=run, daemon=True).start()
+for line in sys.stdin:
+    print(got[0], got[1], flush=True)
+"""
 
 
 def _free_tcp_port() -> int:
@@ -47,86 +101,117 @@ def _free_tcp_port() -> int:
     return port
 
 
-def stream_cost(ds, outputs, reader: bool) -> tuple[float, dict]:
-    """Seconds spent in the outputs' frame() over the whole dataset (and per output)."""
-    names = row_variables(ds)
-    cols = {n: np.asarray(ds[n].values, dtype=float) for n in names}
-    err = np.asarray(ds.edge_error_rad.values, dtype=float)
-    proc = None
-    tv = [o for o in outputs if isinstance(o, TacviewOutput)]
-    if reader and tv:  # the client in a process of its own: it must not share the interpreter's lock
-        import subprocess
+class Watchers:
+    """The reading Tacview client and the MAVLink listener, in processes of their own."""
 
-        port = _free_tcp_port()
-        tv[0].port = port
-        code = ("import sys; from experiments.analysis.live.tacview import TacviewClient; import time\n"
-                "while True:\n    try:\n        c = TacviewClient('127.0.0.1', %d); break\n"
-                "    except OSError: time.sleep(0.05)\n"
-                "c.read(timeout_s=300); print(len(c.frames))" % port)
-        proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
-    meta = meta_of(ds)
-    for o in outputs:
-        o.open(meta)
-    per = {type(o).__name__: 0.0 for o in outputs}
-    total = 0.0
-    for i, t in enumerate(ds.time.values):
-        rows = {n: c[i] for n, c in cols.items()}
-        for o in outputs:
+    def __init__(self) -> None:
+        self.tcp_port = _free_tcp_port()
+        self.reader = subprocess.Popen([sys.executable, "-c", _READER, str(self.tcp_port)], stdout=subprocess.PIPE,
+                                       text=True, cwd=ROOT)
+        self.listener = subprocess.Popen([sys.executable, "-c", _LISTENER], stdin=subprocess.PIPE,
+                                         stdout=subprocess.PIPE, text=True, cwd=ROOT)
+        self.udp_port = int(self.listener.stdout.readline())
+        self._udp = (0, 0)
+
+    def outputs(self, rate_hz: float = 10.0):
+        return [TacviewOutput(port=self.tcp_port, wait_for_clients=1, wait_timeout_s=30),
+                MavlinkOutput(port=self.udp_port, rate_hz=rate_hz, out=_Quiet())]
+
+    def got(self) -> str:
+        """What the client and the listener received from the last stream."""
+        frames, nbytes = self.reader.stdout.readline().split()
+        time.sleep(0.05)
+        self.listener.stdin.write("?\n")
+        self.listener.stdin.flush()
+        n, b = (int(x) for x in self.listener.stdout.readline().split())
+        dn, db = n - self._udp[0], b - self._udp[1]
+        self._udp = (n, b)
+        return f"client {frames} frames ({int(nbytes) >> 10} KiB), listener {dn} datagrams ({db >> 10} KiB)"
+
+    def stop(self) -> None:
+        self.reader.kill()
+        self.reader.wait()
+        self.listener.stdin.close()
+        self.listener.kill()
+        self.listener.wait()
+
+
+class _Quiet:
+    def write(self, _text):
+        return 0
+
+    def flush(self):
+        pass
+
+
+def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None) -> None:
+    simulate(cfg)  # warm: imports, caches, first-touch
+    ratios, loop_ratios, plain_s, live_s, got = [], [], [], [], ""
+    for k in range(repeats):
+        pair = {}
+        for live in ((False, True) if k % 2 == 0 else (True, False)):
+            obs = [Paced(watchers.outputs(), speed=0, process=process)] if live else []
             t0 = time.perf_counter()
-            o.frame(float(t), rows, err[i])
-            dt = time.perf_counter() - t0
-            per[type(o).__name__] += dt
-            total += dt
-    for o in outputs:
-        o.close()
-    if proc is not None:
-        per["tacview frames read by the client"] = int(proc.communicate(timeout=120)[0].strip() or 0)
-    return total, per
+            res = simulate(cfg, observers=obs)
+            pair[live] = (time.perf_counter() - t0, res.loop_s)
+            if live:
+                got = watchers.got()
+        ratios.append(pair[True][0] / pair[False][0])
+        loop_ratios.append(pair[True][1] / pair[False][1])
+        plain_s.append(pair[False][0])
+        live_s.append(pair[True][0])
+    frames = res.dataset.sizes["time"]
+    print(f"{label}: {frames} logged frames; simulate {statistics.median(plain_s):.3f} s without live, "
+          f"{statistics.median(live_s):.3f} s with (medians of {repeats} pairs)")
+    print(f"  ratio with / without, whole simulate: median {statistics.median(ratios):.3f} "
+          f"(range {min(ratios):.3f} - {max(ratios):.3f}); loop only: median {statistics.median(loop_ratios):.3f} "
+          f"(range {min(loop_ratios):.3f} - {max(loop_ratios):.3f})")
+    print(f"  last stream: {got}")
+
+
+def pacing(watchers: Watchers, duration_s: float | None, process: bool | None) -> None:
+    over = [] if duration_s is None else [f"duration_s={duration_s:g}"]
+    cfg = load_config(IMAV, over)
+    paced = Paced(watchers.outputs(), speed=1.0, process=process)
+    simulate(cfg, observers=[paced])
+    got = watchers.got()
+    sim_s, wall_s = paced.pacer.elapsed()
+    line = (f"pacing at speed 1, imav2017 kinematic: run side {sim_s:.1f} s simulated in {wall_s:.4f} s wall "
+            f"(error {(wall_s - sim_s) / sim_s * 100:+.3f} %, largest lateness {paced.pacer.max_lag_s * 1e3:.1f} ms)")
+    st = paced.stats
+    if st.get("frames"):
+        s_sim, s_wall = st["last_t"] - st["first_t"], st["last_sent"] - st["first_sent"]
+        line += (f"; sent {st['frames']} frames over {s_sim:.1f} s simulated in {s_wall:.4f} s wall (error "
+                 f"{(s_wall - s_sim) / s_sim * 100:+.3f} %, largest handoff-to-sent delay {st['max_delay_s'] * 1e3:.1f} ms)")
+    print(line)
+    print(f"  {got}")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="30 s run instead of 150 s; 10 s of pacing")
-    ap.add_argument("--pace-s", type=float, default=None, help="simulated seconds of the pacing check")
+    ap.add_argument("--quick", action="store_true", help="30 s kinematic and 10 s 6-DOF runs, 20 s of pacing")
+    ap.add_argument("--repeats", type=int, default=5, help="paired repeats per case")
     ap.add_argument("--aircraft", type=int, default=100)
+    ap.add_argument("--sixdof-s", type=float, default=None, help="simulated seconds of the 6-DOF run (default 30)")
+    ap.add_argument("--no-pace", action="store_true", help="skip the pacing check")
+    ap.add_argument("--only", choices=("kinematic", "sixdof", "pace"), default=None)
+    ap.add_argument("--in-process", action="store_true", help="run the outputs in the simulation's process")
     args = ap.parse_args()
-    duration = 30.0 if args.quick else 150.0
-    n = args.aircraft
-
-    res = simulate(parse_config(fleet_config(n, duration)))
-    ds = res.dataset
-    frames = ds.sizes["time"]
-    produce = res.loop_s / frames
-    print(f"{n}-aircraft kinematic run, {duration:g} s, {frames} logged frames: loop {res.loop_s:.3f} s, "
-          f"{produce * 1e3:.3f} ms per frame")
-    for label, reader, rate in (("one Tacview client reading, MAVLink positions at 10 Hz", True, 10.0),
-                                ("no Tacview client, MAVLink positions at 10 Hz", False, 10.0),
-                                ("no Tacview client, MAVLink positions at 5 Hz", False, 5.0)):
-        outs = [TacviewOutput(port=0, wait_for_clients=1 if reader else 0, wait_timeout_s=30),
-                MavlinkOutput(port=_free_udp_port(), rate_hz=rate)]
-        total, per = stream_cost(ds, outs, reader)
-        parts = ", ".join(f"{k} {v / frames * 1e3:.3f} ms" if isinstance(v, float) else f"{k} {v}" for k, v in per.items())
-        print(f"  live outputs at speed 0, {label}: {total / frames * 1e3:.3f} ms per frame ({parts}); "
-              f"cost ratio {total / res.loop_s:.3f} of the loop")
-
-    pace_s = args.pace_s if args.pace_s is not None else (10.0 if args.quick else 30.0)
-    small = simulate(parse_config(fleet_config(3, max(pace_s, 1.0)))).dataset
-    pacer = Pacer(1.0)
-    outs = [TacviewOutput(port=0), MavlinkOutput(port=_free_udp_port())]
-    meta = meta_of(small)
-    cols = {k: np.asarray(small[k].values, dtype=float) for k in row_variables(small)}
-    err = small.edge_error_rad.values
-    for o in outs:
-        o.open(meta)
-    for i, t in enumerate(small.time.values):
-        pacer.wait(float(t))
-        for o in outs:
-            o.frame(float(t), {k: c[i] for k, c in cols.items()}, err[i])
-    sim_s, wall_s = pacer.elapsed()
-    for o in outs:
-        o.close()
-    print(f"pacing at speed 1 over {sim_s:.1f} s of simulated time: wall {wall_s:.4f} s, error "
-          f"{(wall_s - sim_s) / sim_s * 100:+.3f} %, largest lateness {pacer.max_lag_s * 1e3:.2f} ms")
+    process = False if args.in_process else None
+    kin_s = 30.0 if args.quick else 150.0
+    six_s = args.sixdof_s if args.sixdof_s is not None else (10.0 if args.quick else 30.0)
+    w = Watchers()
+    try:
+        if args.only in (None, "kinematic"):
+            cost(f"{args.aircraft}-aircraft kinematic run, {kin_s:g} s", parse_config(fleet_config(args.aircraft, kin_s)),
+                 w, args.repeats, process)
+        if args.only in (None, "sixdof"):
+            cost(f"imav2017 6-DOF (3 wings, model=jsbsim), {six_s:g} s",
+                 load_config(IMAV, ["model=jsbsim", f"duration_s={six_s:g}"]), w, args.repeats, process)
+        if args.only == "pace" or (args.only is None and not args.no_pace):
+            pacing(w, 20.0 if args.quick else None, process)
+    finally:
+        w.stop()
 
 
 if __name__ == "__main__":

@@ -10,13 +10,16 @@ own encoder and decode everything with pymavlink's parser.
 
 MAVLink 1 framing (every message used here has an id below 256): fixed-length frames, so a
 message type packs as one array for the whole fleet. Several frames share a UDP datagram (up to
-DATAGRAM_BYTES); MAVLink is a byte stream and ground stations parse datagrams as such.
+DATAGRAM_BYTES, or LOOPBACK_DATAGRAM_BYTES to this machine, where the interface has no Ethernet MTU
+and a datagram costs the same whatever its size); MAVLink is a byte stream and ground stations parse
+datagrams as such.
 
 Units at this edge are MAVLink's: degE7, mm, cm/s, rad (attitude, NED yaw), cdeg, mV, cA, %.
 """
 
 from __future__ import annotations
 
+import ipaddress
 import math
 import re
 import socket
@@ -32,6 +35,7 @@ from experiments.analysis.live.spec import MAVLINK_HOST, MAVLINK_PORT
 from experiments.runfile import reference_radius_m
 
 DATAGRAM_BYTES = 1400  # below the 1500-byte Ethernet MTU with IP and UDP headers
+LOOPBACK_DATAGRAM_BYTES = 16384  # loopback's MTU is 64 KiB; ground stations read datagrams of up to 64 KiB
 STX_V1 = 0xFE
 COMPONENT_ID = 1
 BASE_MODE = (mav.MAV_MODE_FLAG_SAFETY_ARMED | mav.MAV_MODE_FLAG_STABILIZE_ENABLED
@@ -127,6 +131,13 @@ def _clip_int(x, lo, hi, dtype):
     return v.astype(dtype)
 
 
+def _is_loopback(host: str) -> bool:
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return host == "localhost"
+
+
 def _wrap_pi(a):
     return (np.asarray(a) + math.pi) % (2.0 * math.pi) - math.pi
 
@@ -172,6 +183,8 @@ class MavlinkOutput:
         self.rate_hz, self.formation_rate_hz = float(rate_hz), float(formation_rate_hz)
         self._out = out
         self._sock: socket.socket | None = None
+        self.hold = False  # True: frame() keeps a datagram that is not full for the next frame (flush() sends it)
+        self._pending = bytearray()
         self.messages_sent = 0
         self.datagrams_sent = 0
         self.datagrams_dropped = 0
@@ -203,6 +216,7 @@ class MavlinkOutput:
         self._sock = socket.socket(family, socket.SOCK_DGRAM)
         self._sock.setblocking(False)
         self._all = np.arange(self.n)
+        self.datagram_bytes = LOOPBACK_DATAGRAM_BYTES if _is_loopback(self.addr[0]) else DATAGRAM_BYTES
 
     def _next_seq(self, rows) -> np.ndarray:
         s = self._seq[rows].copy()
@@ -310,22 +324,29 @@ class MavlinkOutput:
         ]
 
     def _send(self, batches) -> None:
-        """The frame's messages in as few datagrams as fit DATAGRAM_BYTES, split between messages."""
-        cur = bytearray()
+        """The frame's messages in as few datagrams as fit datagram_bytes, split between messages."""
+        cur = self._pending
         for f in batches:
             size = f.dtype.itemsize
             data = memoryview(f.tobytes())
             self.messages_sent += len(f)
             while data:
-                room = (DATAGRAM_BYTES - len(cur)) // size * size
+                room = (self.datagram_bytes - len(cur)) // size * size
                 if room == 0:
                     self._sendto(cur)
                     cur = bytearray()
                     continue
                 cur += data[:room]
                 data = data[room:]
-        if cur:
-            self._sendto(cur)
+        self._pending = cur
+        if not self.hold:
+            self.flush()
+
+    def flush(self) -> None:
+        """Send the datagram that frames held back (hold), if any."""
+        if self._pending:
+            self._sendto(self._pending)
+            self._pending = bytearray()
 
     def _sendto(self, data) -> None:
         try:
@@ -336,5 +357,6 @@ class MavlinkOutput:
 
     def close(self) -> None:
         if self._sock is not None:
+            self.flush()
             self._sock.close()
             self._sock = None

@@ -6,7 +6,10 @@ metadata dict stands in for a dataset here).
 
 from __future__ import annotations
 
+import re
 from types import SimpleNamespace
+
+import yaml
 
 from experiments.analysis.export import origin_of
 from experiments.analysis.metrics import curve_of
@@ -26,8 +29,28 @@ def origin(meta: dict) -> tuple[float, float, float]:
     if isinstance(o, dict):
         return float(o.get("lat_deg", 43.5649)), float(o.get("lon_deg", 1.4816)), float(o.get("alt_m", 150.0))
     if "config_yaml" in meta:
-        return origin_of(_as_dataset(meta))
+        block = _origin_block(meta["config_yaml"])
+        if block is None:
+            return origin_of(_as_dataset(meta))
+        o = block.get("origin") or {}
+        return float(o.get("lat_deg", 43.5649)), float(o.get("lon_deg", 1.4816)), float(o.get("alt_m", 150.0))
     return 43.5649, 1.4816, 150.0  # the config default (experiments.simulation.config.OriginConfig)
+
+
+_TOP_ORIGIN = re.compile(r"^origin:.*(?:\n(?:[ \t#].*)?)*", re.MULTILINE)
+
+
+def _origin_block(text: str) -> dict | None:
+    """The top-level ``origin:`` block of a saved config, parsed alone (a fleet's config is long and
+    the whole of it takes a while to parse); {} when the config has none; None when the text is not
+    a plain block mapping (then the whole config is parsed)."""
+    if not text.startswith(("name:", "#", "---")) and not re.match(r"[A-Za-z_]+:", text):
+        return None
+    m = _TOP_ORIGIN.search(text)
+    if m is None:
+        return {} if re.search(r"^origin\b", text, re.MULTILINE) is None else None
+    parsed = yaml.safe_load(m.group(0))
+    return parsed if isinstance(parsed, dict) else None
 
 
 def curve(meta: dict):

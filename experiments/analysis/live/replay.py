@@ -12,6 +12,7 @@ import numpy as np
 import xarray as xr
 
 from experiments.analysis.live.pacing import Pacer
+from experiments.analysis.live.worker import ChildOutputs, can_fork
 
 
 def meta_of(ds: xr.Dataset) -> dict:
@@ -30,25 +31,45 @@ def row_variables(ds: xr.Dataset) -> list[str]:
 
 
 class Paced:
-    """Several live outputs as one, each frame sent when its simulated time is due on the wall clock
-    (``Pacer``): what ``dcfsim run --live`` hands the run. Closing closes them all."""
+    """Several live outputs as one, each frame handed on when its simulated time is due on the wall
+    clock (``Pacer``): what ``dcfsim run --live`` hands the run. Closing closes them all.
 
-    def __init__(self, outputs, speed: float = 1.0, pacer: Pacer | None = None) -> None:
+    process: run the outputs in a child process (``worker.ChildOutputs``; the default where the
+    system can fork), so that the run only copies each row and the formatting and sending overlap the
+    simulation; False runs them in this process. After close(), ``stats`` says how late the child sent
+    frames (empty in-process)."""
+
+    def __init__(self, outputs, speed: float = 1.0, pacer: Pacer | None = None, process: bool | None = None) -> None:
         self.outputs = list(outputs)
         self.pacer = pacer or Pacer(speed)
+        self.process = can_fork() if process is None else bool(process)
         self._open: list = []
+        self._child: ChildOutputs | None = None
+        self.stats: dict = {}
 
     def open(self, meta: dict) -> None:
+        if self.process and self.outputs:
+            child = ChildOutputs(self.outputs, self.pacer.speed)
+            child.open(meta)  # an output's open error is raised here, as in-process
+            self._child = child
+            return
         for out in self.outputs:
             out.open(meta)
             self._open.append(out)
 
     def frame(self, t_s: float, rows, edge_error_rad) -> None:
         self.pacer.wait(t_s)
+        if self._child is not None:
+            self._child.frame(t_s, rows, edge_error_rad)
+            return
         for out in self.outputs:
             out.frame(t_s, rows, edge_error_rad)
 
     def close(self) -> None:
+        if self._child is not None:
+            child, self._child = self._child, None
+            child.close()
+            self.stats = child.stats
         while self._open:
             self._open.pop().close()
 

@@ -84,6 +84,7 @@ class TacviewOutput:
         self._clients: dict[int, _Client] = {}
         self._last: tuple | None = None  # (t_s, values) of the latest frame
         self._started = False
+        self.hold = False  # True: frame() queues for the clients without sending (flush() sends)
         self.frames_sent = 0
         self.clients_served = 0
         self.clients_dropped = 0
@@ -280,7 +281,14 @@ class TacviewOutput:
                   file=self._out or sys.stderr, flush=True)
             self._drop(c)
             return
-        self._send(c)
+        if not self.hold:
+            self._send(c)
+
+    def flush(self) -> None:
+        """Send what frames queued while held (as much as the kernel takes now)."""
+        for c in list(self._clients.values()):
+            if c.outbuf and c.sock.fileno() in self._clients:
+                self._send(c)
 
     def _send(self, c: _Client) -> None:
         while c.outbuf:
@@ -333,6 +341,8 @@ class TacviewOutput:
     def close(self) -> None:
         if self._server is None:
             return
+        self.hold = False
+        self.flush()
         end = time.monotonic() + self.flush_timeout_s
         while any(c.outbuf for c in self._clients.values()) and time.monotonic() < end:
             self._serve(timeout=0.05)

@@ -1,0 +1,386 @@
+"""Live outputs in a child process: the run only copies each row into a pipe; formatting and sending
+overlap the simulation on another core.
+
+Owns the child's life and the two pipes between the processes. The child is forked when the outputs
+open (it inherits the outputs as they were built, opens them, and says whether that worked; an
+open error is raised again in the parent). Each frame the parent writes one message: a 4-float
+header (kind, payload size, t_s, the wall time of the handoff) and the row's values as float64 (a
+layout message with the variable names first, and again if they change). The child reads, calls
+each output's frame(), and when the pipe closes (the parent's close(), or the parent's death)
+closes the outputs and reports back their counters and how late frames went out.
+
+The child never outlives the parent: it exits on the pipe's end of file, it checks that its parent
+is still there while idle, it ignores Ctrl-C (the parent decides: close() drains, a second Ctrl-C
+kills the child), and the parent kills it at exit if it was never closed. An output that fails in
+the child is dropped with one line and the run goes on; so does the run if the child dies.
+"""
+
+from __future__ import annotations
+
+import atexit
+import os
+import pickle
+import select
+import signal
+import struct
+import sys
+import time
+
+import numpy as np
+
+from experiments.analysis.live.pacing import LAG_ABS_S, LAG_REL
+
+_LAYOUT, _FRAME = 1.0, 2.0
+_HEADER = 4  # float64s: kind, payload size (floats or bytes), t_s, handoff wall time
+_PIPE_BYTES = 1 << 20  # the most frames the run may be ahead of the child (Linux; the kernel default elsewhere)
+CHILD_NICE = 10  # the child's niceness at --speed 0 (paced streams keep the parent's priority)
+HOLD_FRAMES = 16  # at most this many frames queued in the outputs before a send, when the run is ahead
+CLOSE_TIMEOUT_S = 30.0  # what close() waits for the child to drain and close before killing it
+_open_fds: set[int] = set()  # parent-side pipe ends of every live child: a later child closes them
+
+
+def can_fork() -> bool:
+    return hasattr(os, "fork") and sys.platform != "darwin"
+
+
+def _write_all(fd: int, data) -> None:
+    view = memoryview(data).cast("B")
+    while view:
+        n = os.write(fd, view)
+        view = view[n:]
+
+
+def _read_exact(fd: int, n: int, into: memoryview | None = None, idle=None) -> memoryview | None:
+    """n bytes from fd, or None at end of file (also after a partial message). idle(): called every
+    second while nothing comes (the child's check that its parent lives)."""
+    buf = into if into is not None else memoryview(bytearray(n))
+    got = 0
+    while got < n:
+        try:
+            k = os.readv(fd, [buf[got:n]])
+        except BlockingIOError:
+            if not select.select([fd], [], [], 1.0)[0] and idle is not None:
+                idle()
+            continue
+        if k == 0:
+            return None
+        got += k
+    return buf
+
+
+def _send_msg(fd: int, obj) -> None:
+    data = pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
+    _write_all(fd, struct.pack("<Q", len(data)) + data)
+
+
+def _recv_msg(fd: int, timeout_s: float | None = None):
+    """The next pickled message, or None at end of file or after timeout_s."""
+    end = None if timeout_s is None else time.monotonic() + timeout_s
+    out = bytearray()
+    need = 8
+    size = None
+    while True:
+        if end is not None:
+            left = end - time.monotonic()
+            if left <= 0 or not select.select([fd], [], [], left)[0]:
+                return None
+        chunk = os.read(fd, need - len(out))
+        if not chunk:
+            return None
+        out += chunk
+        if len(out) == need:
+            if size is None:
+                size = struct.unpack("<Q", out)[0]
+                out, need = bytearray(), size
+                if size == 0:
+                    return pickle.loads(b"")
+            else:
+                return pickle.loads(bytes(out))
+
+
+def _public(out) -> dict:
+    """An output's public plain attributes (ports, counters): what the parent's copy is told."""
+    return {k: v for k, v in vars(out).items()
+            if not k.startswith("_") and isinstance(v, (bool, int, float, str)) and not isinstance(v, np.generic)}
+
+
+class ChildOutputs:
+    """Several LiveOutputs run in a forked child; frame() costs the parent one copy and one write.
+
+    After close(): stats = {"frames", "max_delay_s" (handoff to sent, wall seconds), "first_sent",
+    "last_sent" (perf_counter wall times of the first and last frame sent), "first_t", "last_t"}, and
+    the parent's output objects carry the child's public counters (frames_sent, port, ...)."""
+
+    def __init__(self, outputs, speed: float = 0.0, out=None) -> None:
+        self.outputs = list(outputs)
+        self.speed = float(speed)
+        self._out = out
+        self.pid: int | None = None
+        self._w: int | None = None
+        self._r: int | None = None
+        self._names = None
+        self._broken = False
+        self.stats: dict = {}
+
+    # ---- parent ---------------------------------------------------------------------------------
+    def open(self, meta: dict) -> None:
+        r_data, w_data = os.pipe()
+        r_back, w_back = os.pipe()
+        try:
+            import fcntl
+
+            fcntl.fcntl(w_data, getattr(fcntl, "F_SETPIPE_SZ", 1031), _PIPE_BYTES)
+        except (ImportError, OSError):
+            pass
+        for f in (sys.stdout, sys.stderr):
+            try:
+                f.flush()
+            except (AttributeError, ValueError, OSError):
+                pass
+        pid = os.fork()
+        if pid == 0:  # the child: never returns into the parent's code
+            code = 1
+            try:
+                signal.signal(signal.SIGINT, signal.SIG_IGN)
+                signal.signal(signal.SIGTERM, signal.SIG_DFL)
+                if self.speed == 0.0:  # as fast as possible: the run comes first, the stream takes the spare core
+                    try:
+                        os.nice(CHILD_NICE)
+                    except OSError:
+                        pass
+                for fd in list(_open_fds) + [w_data, r_back]:
+                    try:
+                        os.close(fd)
+                    except OSError:
+                        pass
+                code = _child(self.outputs, meta, r_data, w_back, self.speed, self._out)
+            except SystemExit:
+                code = 0
+            except BaseException:  # noqa: BLE001 - the child reports and exits, whatever happened
+                try:
+                    import traceback
+
+                    traceback.print_exc()
+                except BaseException:  # noqa: BLE001
+                    pass
+            finally:
+                os._exit(code)
+        os.close(r_data)
+        os.close(w_back)
+        self.pid, self._w, self._r = pid, w_data, r_back
+        _open_fds.update((w_data, r_back))
+        atexit.register(self._kill)
+        try:
+            reply = _recv_msg(r_back)
+        except BaseException:
+            self._kill()
+            raise
+        if reply is None or reply[0] != "opened":
+            self._kill()
+            if reply is not None and isinstance(reply[1], BaseException):
+                raise reply[1]
+            raise RuntimeError("live: the output process stopped while opening the outputs"
+                               + (f": {reply[1]}" if reply is not None else ""))
+        for o, attrs in zip(self.outputs, reply[1]):
+            _set_attrs(o, attrs)
+
+    def _layout(self, rows: dict, edge_error_rad) -> None:
+        names = list(rows)
+        sizes = [int(np.size(rows[k])) for k in names]
+        n_edges = int(np.size(edge_error_rad))
+        total = sum(sizes) + n_edges
+        self._buf = np.empty(_HEADER + total)
+        self._buf[0], self._buf[1] = _FRAME, total
+        self._copies = []
+        j = _HEADER
+        for k, s in zip(names, sizes):
+            self._copies.append((k, self._buf[j:j + s]))
+            j += s
+        self._edges = self._buf[j:j + n_edges]
+        self._names = set(names)
+        lay = pickle.dumps((names, sizes, n_edges), protocol=pickle.HIGHEST_PROTOCOL)
+        head = np.array([_LAYOUT, len(lay), 0.0, 0.0])
+        _write_all(self._w, head.tobytes() + lay)
+
+    def frame(self, t_s: float, rows: dict, edge_error_rad) -> None:
+        if self._broken or self._w is None:
+            return
+        try:
+            if self._names is None or rows.keys() != self._names:
+                self._layout(rows, edge_error_rad)
+            try:
+                for k, dst in self._copies:
+                    np.copyto(dst, rows[k])
+                np.copyto(self._edges, edge_error_rad)
+            except ValueError:  # a variable changed its length: a new layout
+                self._layout(rows, edge_error_rad)
+                for k, dst in self._copies:
+                    np.copyto(dst, rows[k])
+                np.copyto(self._edges, edge_error_rad)
+            self._buf[2] = t_s
+            self._buf[3] = time.perf_counter()
+            _write_all(self._w, self._buf)
+        except BrokenPipeError:
+            self._broken = True
+            print("live: the output process stopped; the run goes on without live output",
+                  file=self._out or sys.stderr, flush=True)
+        except BaseException:
+            self._broken = True  # a partial message (Ctrl-C in a write): the child sees the end of it
+            raise
+
+    def close(self) -> None:
+        if self.pid is None:
+            return
+        try:
+            if self._w is not None:
+                os.close(self._w)
+                _open_fds.discard(self._w)
+                self._w = None
+            reply = _recv_msg(self._r, CLOSE_TIMEOUT_S)
+            if reply is None:
+                print(f"live: the output process did not close within {CLOSE_TIMEOUT_S:g} s; stopped",
+                      file=self._out or sys.stderr, flush=True)
+            elif reply[0] == "closed":
+                for o, attrs in zip(self.outputs, reply[1]):
+                    _set_attrs(o, attrs)
+                self.stats = reply[2]
+        finally:
+            self._kill()
+
+    def _kill(self) -> None:
+        """Stop the child now (if it still runs) and reap it; close the parent's pipe ends."""
+        atexit.unregister(self._kill)
+        for name in ("_w", "_r"):
+            fd = getattr(self, name)
+            if fd is not None:
+                try:
+                    os.close(fd)
+                except OSError:
+                    pass
+                _open_fds.discard(fd)
+                setattr(self, name, None)
+        pid, self.pid = self.pid, None
+        if pid is None:
+            return
+        try:
+            if os.waitpid(pid, os.WNOHANG) == (0, 0):
+                os.kill(pid, signal.SIGKILL)
+                os.waitpid(pid, 0)
+        except ChildProcessError:
+            pass
+        except OSError:
+            pass
+
+
+def _set_attrs(o, attrs: dict) -> None:
+    for k, v in attrs.items():
+        try:
+            setattr(o, k, v)
+        except AttributeError:
+            pass
+
+
+# ---- child ----------------------------------------------------------------------------------------
+def _child(outputs, meta, r: int, w: int, speed: float, out) -> int:
+    ppid = os.getppid()
+
+    def idle():
+        if os.getppid() != ppid:  # the parent is gone (its pipe end was held elsewhere)
+            raise SystemExit(0)
+
+    opened = []
+    try:
+        for o in outputs:
+            o.open(meta)
+            opened.append(o)
+    except BaseException as err:  # noqa: BLE001 - raised again in the parent
+        for o in opened:
+            _quiet_close(o)
+        try:
+            pickle.dumps(err)
+        except Exception:  # noqa: BLE001
+            err = RuntimeError(str(err))
+        _send_msg(w, ("failed", err))
+        return 0
+    _send_msg(w, ("opened", [_public(o) for o in outputs]))
+    os.set_blocking(r, False)
+    live = list(outputs)
+    head = np.empty(_HEADER)
+    head_view = memoryview(head).cast("B")
+    buf = rows = err_view = None
+    stats = {"frames": 0, "max_delay_s": 0.0, "first_sent": None, "last_sent": None, "first_t": None, "last_t": None}
+    reported = False
+    held = 0
+    try:
+        while True:
+            if _read_exact(r, head_view.nbytes, head_view, idle) is None:
+                break
+            kind, size = head[0], int(head[1])
+            if kind == _LAYOUT:
+                lay = _read_exact(r, size, idle=idle)
+                if lay is None:
+                    break
+                names, sizes, n_edges = pickle.loads(bytes(lay))
+                buf = np.empty(sum(sizes) + n_edges)
+                rows, j = {}, 0
+                for k, s in zip(names, sizes):
+                    rows[k] = buf[j:j + s]
+                    j += s
+                err_view = buf[j:j + n_edges]
+                continue
+            if buf is None or size != buf.size or _read_exact(r, buf.nbytes, memoryview(buf).cast("B"), idle) is None:
+                break
+            t_s, handoff = float(head[2]), float(head[3])
+            # more frames waiting (the run is ahead): queue this one and send several at once
+            hold = held < HOLD_FRAMES and bool(select.select([r], [], [], 0.0)[0])
+            for o in live:
+                if hasattr(o, "hold"):
+                    o.hold = hold
+            for o in list(live):
+                try:
+                    o.frame(t_s, rows, err_view)
+                except Exception as e:  # noqa: BLE001 - one output failing never stops the run
+                    live.remove(o)
+                    print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr, flush=True)
+            if hold:
+                held += 1
+            else:
+                held = 0
+                for o in list(live):
+                    flush = getattr(o, "flush", None)
+                    if flush is not None:
+                        try:
+                            flush()
+                        except Exception as e:  # noqa: BLE001
+                            live.remove(o)
+                            print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr,
+                                  flush=True)
+            now = time.perf_counter()
+            delay = now - handoff
+            if stats["first_sent"] is None:
+                stats["first_sent"], stats["first_t"] = now, t_s
+            stats["last_sent"], stats["last_t"] = now, t_s
+            stats["frames"] += 1
+            stats["max_delay_s"] = max(stats["max_delay_s"], delay)
+            if speed > 0.0 and not reported and delay > LAG_ABS_S \
+                    and delay > LAG_REL * (t_s - stats["first_t"]) / speed:
+                reported = True
+                print(f"live: the outputs cannot keep up with --speed {speed:g}: frames go out {delay:.2f} s after "
+                      f"the run logs them (t = {t_s:.1f} s)", file=out or sys.stderr, flush=True)
+    finally:
+        for o in outputs:
+            if hasattr(o, "hold"):
+                o.hold = False
+            _quiet_close(o)
+    try:
+        _send_msg(w, ("closed", [_public(o) for o in outputs], stats))
+    except OSError:
+        pass
+    return 0
+
+
+def _quiet_close(o) -> None:
+    try:
+        o.close()
+    except Exception as e:  # noqa: BLE001
+        print(f"live: closing {type(o).__name__}: {e}", file=sys.stderr, flush=True)
