@@ -478,3 +478,138 @@ def test_dcfsim_replay_streams_a_saved_run_and_bad_specs_exit_2(tmp_path, capsys
     assert "did you mean 'tacview'" in capsys.readouterr().err
     assert main(["run", str(CONFIGS / "imav2017.yaml"), "--out", str(tmp_path / "x"), "--speed", "2"]) == 2
     assert "--speed" in capsys.readouterr().err
+
+
+def _gone(pid, within_s=10.0):
+    """True once `pid` is no process of ours any more (reaped, or never ours)."""
+    end = time.monotonic() + within_s
+    while time.monotonic() < end:
+        try:
+            done, _ = os.waitpid(pid, os.WNOHANG)
+        except ChildProcessError:
+            done = pid
+        if done == pid:
+            return True
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def _paced_rows(ds, paced):
+    """Feed a saved run through a Paced as the run loop does (open, a frame per row, close)."""
+    from experiments.analysis.live.replay import row_variables
+
+    cols = {n: np.asarray(ds[n].values, dtype=float) for n in row_variables(ds)}
+    paced.open(meta_of(ds))
+    try:
+        for i, t in enumerate(ds.time.values):
+            paced.frame(float(t), {n: c[i] for n, c in cols.items()}, ds.edge_error_rad.values[i])
+    finally:
+        paced.close()
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="the child process needs fork")
+def test_paced_in_a_child_streams_what_the_outputs_stream_in_process_and_leaves_no_process(ds):
+    from experiments.analysis.live import Paced
+
+    seen = {}
+    for process in (False, True):
+        tv = TacviewOutput(port=0, wait_for_clients=1, wait_timeout_s=20)
+        port = _free_tcp_port()
+        tv.port = port
+        lst, got = _Listener(), []
+        th = threading.Thread(target=lambda: got.append(_connect_and_read(port)), daemon=True)
+        th.start()
+        paced = Paced([tv, MavlinkOutput(port=lst.port)], speed=0, process=process)
+        _paced_rows(ds, paced)
+        th.join(30)
+        lst.stop()
+        c = got[0]
+        seen[process] = ([t for t, _ in c.frames], c.frames[-1][1], [(m.get_srcSystem(), m.lat, m.lon) for m in lst.msgs
+                                                                      if m.get_type() == "GLOBAL_POSITION_INT"])
+        if process:
+            assert paced.stats["frames"] == ds.sizes["time"]
+            assert tv.frames_sent == ds.sizes["time"] and tv.clients_served == 1  # the child's counters, told back
+            assert paced.outputs[1].messages_sent > 0
+    assert seen[True] == seen[False]
+
+
+def _connect_and_read(port):
+    for _ in range(3000):
+        try:
+            c = TacviewClient("127.0.0.1", port)
+            break
+        except OSError:
+            time.sleep(0.01)
+    c.read(timeout_s=60)
+    return c
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="the child process needs fork")
+def test_a_child_open_error_is_raised_in_the_parent_and_the_child_is_gone(listening_port):
+    from experiments.analysis.live import Paced
+    from experiments.analysis.live import worker
+
+    paced = Paced([TacviewOutput(port=listening_port)], speed=0, process=True)
+    pids = []
+    real = worker.ChildOutputs._kill
+
+    def spy(self):
+        pids.append(self.pid)
+        real(self)
+
+    worker.ChildOutputs._kill = spy
+    try:
+        with pytest.raises(ValueError, match="cannot listen"):
+            paced.open({"aircraft_ids": [1], "edges": []})
+    finally:
+        worker.ChildOutputs._kill = real
+    assert pids and pids[0] and _gone(pids[0])
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="the child process needs fork")
+def test_the_child_dies_with_its_parent():
+    """A parent killed outright (no close, no atexit) leaves no output process behind."""
+    code = ("import os, signal, sys\n"
+            "from experiments.analysis.live import Paced\n"
+            "from experiments.analysis.live.mavlink import MavlinkOutput\n"
+            "p = Paced([MavlinkOutput(port=9)], speed=1)\n"
+            "p.open({'aircraft_ids': [1, 2], 'edges': [(1, 2)]})\n"
+            "print(p._child.pid, flush=True)\n"
+            "os.kill(os.getpid(), signal.SIGKILL)\n")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    pid = int(proc.stdout.split()[0])
+    end = time.monotonic() + 10
+    while time.monotonic() < end:
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            break
+        time.sleep(0.05)
+    else:
+        os.kill(pid, 9)
+        pytest.fail("the output process outlived its parent")
+
+
+def test_held_frames_send_the_same_mavlink_bytes():
+    """Frames held back (the child, when the run is ahead) and flushed send the bytes sent frame by frame."""
+    rows = {"east_m": np.array([0.0, 10.0]), "north_m": np.array([5.0, 0.0]), "up_m": np.array([50.0, 51.0]),
+            "course_rad": np.array([0.1, 0.2]), "heading_rad": np.array([0.1, 0.2]), "bank_rad": np.array([0.0, 0.1]),
+            "groundspeed_mps": np.array([11.0, 12.0]), "airspeed_mps": np.array([11.0, 12.0]),
+            "radius_cmd_m": np.array([60.0, 61.0])}
+    streams = []
+    for hold in (False, True):
+        sent = []
+        m = MavlinkOutput(port=9)
+        m.open({"aircraft_ids": [1, 2], "edges": [(1, 2)], "reference_radius_m": 60.0})
+        m._sendto = lambda data, sent=sent: sent.append(bytes(data))
+        m.hold = hold
+        for k in range(25):
+            m.frame(k * 0.1, rows, np.array([0.01 * k]))
+        m.close()
+        streams.append((b"".join(sent), len(sent)))
+    assert streams[0][0] == streams[1][0]
+    assert streams[1][1] < streams[0][1]
