@@ -5,8 +5,12 @@
    paired repeats taken in one run (the order within a pair alternates); median and range of the
    ratio. Two runs: a 100-aircraft kinematic fleet (the chain of bench_kinematic.py) and imav2017's
    three wings in 6-DOF (model=jsbsim). The client and the listener are processes of their own that
-   read everything sent and throw it away (a viewer's own drawing is not the simulator's cost); they
-   say what they got, so a stream that lost frames shows.
+   read everything sent and throw it away (a viewer's own drawing is not the simulator's cost), in
+   sessions of their own as programs started apart from the simulator are; they say what they got,
+   so a stream that lost frames shows. Also printed: the CPU of the simulating process and of the
+   output process, and the wall time the run's own process spends in the live observer (what the
+   run pays when a core is free for the output process; on a machine without one, the output
+   process's CPU comes on top). The machine's load average is printed with each case.
 2. Pacing at --speed 1: imav2017 (kinematic, its full 150 s) streamed live to both outputs with the
    client and listener reading; the error is (wall - simulated) / simulated between the first and
    the last frame sent.
@@ -17,6 +21,8 @@
 from __future__ import annotations
 
 import argparse
+import os
+import resource
 import socket
 import statistics
 import subprocess
@@ -30,7 +36,7 @@ from bench_kinematic import fleet_config  # noqa: E402
 from experiments.analysis.live import Paced  # noqa: E402
 from experiments.analysis.live.mavlink import MavlinkOutput  # noqa: E402
 from experiments.analysis.live.tacview import TacviewOutput  # noqa: E402
-from experiments.simulation.config import load_config, parse_config  # noqa: E402
+from experiments.simulation.config import config_to_yaml, load_config, parse_config  # noqa: E402
 from experiments.simulation.runner import simulate  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -106,10 +112,11 @@ class Watchers:
 
     def __init__(self) -> None:
         self.tcp_port = _free_tcp_port()
+        # sessions of their own, as a viewer or a ground station started apart from the simulator is
         self.reader = subprocess.Popen([sys.executable, "-c", _READER, str(self.tcp_port)], stdout=subprocess.PIPE,
-                                       text=True, cwd=ROOT)
+                                       text=True, cwd=ROOT, start_new_session=True)
         self.listener = subprocess.Popen([sys.executable, "-c", _LISTENER], stdin=subprocess.PIPE,
-                                         stdout=subprocess.PIPE, text=True, cwd=ROOT)
+                                         stdout=subprocess.PIPE, text=True, cwd=ROOT, start_new_session=True)
         self.udp_port = int(self.listener.stdout.readline())
         self._udp = (0, 0)
 
@@ -136,6 +143,33 @@ class Watchers:
         self.listener.wait()
 
 
+class _Timed(Paced):
+    """Paced, with the wall time the run's own process spends in it (open, frames, close)."""
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.spent = {"open": 0.0, "frames": 0.0, "close": 0.0}
+
+    def open(self, meta):
+        t0 = time.perf_counter()
+        try:
+            super().open(meta)
+        finally:
+            self.spent["open"] += time.perf_counter() - t0
+
+    def frame(self, t_s, rows, edge_error_rad):
+        t0 = time.perf_counter()
+        super().frame(t_s, rows, edge_error_rad)
+        self.spent["frames"] += time.perf_counter() - t0
+
+    def close(self):
+        t0 = time.perf_counter()
+        try:
+            super().close()
+        finally:
+            self.spent["close"] += time.perf_counter() - t0
+
+
 class _Quiet:
     def write(self, _text):
         return 0
@@ -146,18 +180,27 @@ class _Quiet:
 
 def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None) -> None:
     simulate(cfg)  # warm: imports, caches, first-touch
-    ratios, loop_ratios, plain_s, live_s, got = [], [], [], [], ""
+    config_yaml = config_to_yaml(cfg)  # as `dcfsim run` hands it to simulate
+    ratios, loop_ratios, cpu_ratios, plain_s, live_s, child_cpu, got = [], [], [], [], [], [], ""
+    spent = {"open": [], "frames": [], "close": []}
+    load0 = os.getloadavg()[0]
     for k in range(repeats):
         pair = {}
         for live in ((False, True) if k % 2 == 0 else (True, False)):
-            obs = [Paced(watchers.outputs(), speed=0, process=process)] if live else []
-            t0 = time.perf_counter()
-            res = simulate(cfg, observers=obs)
-            pair[live] = (time.perf_counter() - t0, res.loop_s)
+            obs = [_Timed(watchers.outputs(), speed=0, process=process)] if live else []
+            kids0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+            c0, t0 = time.process_time(), time.perf_counter()
+            res = simulate(cfg, config_yaml=config_yaml, observers=obs)
+            pair[live] = (time.perf_counter() - t0, res.loop_s, time.process_time() - c0)
             if live:
+                kids = resource.getrusage(resource.RUSAGE_CHILDREN)  # the output process, reaped by close()
+                child_cpu.append(kids.ru_utime + kids.ru_stime - kids0.ru_utime - kids0.ru_stime)
+                for part, v in obs[0].spent.items():
+                    spent[part].append(v)
                 got = watchers.got()
         ratios.append(pair[True][0] / pair[False][0])
         loop_ratios.append(pair[True][1] / pair[False][1])
+        cpu_ratios.append(pair[True][2] / pair[False][2])
         plain_s.append(pair[False][0])
         live_s.append(pair[True][0])
     frames = res.dataset.sizes["time"]
@@ -166,7 +209,14 @@ def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None
     print(f"  ratio with / without, whole simulate: median {statistics.median(ratios):.3f} "
           f"(range {min(ratios):.3f} - {max(ratios):.3f}); loop only: median {statistics.median(loop_ratios):.3f} "
           f"(range {min(loop_ratios):.3f} - {max(loop_ratios):.3f})")
-    print(f"  last stream: {got}")
+    print(f"  CPU of the simulating process, with / without: median {statistics.median(cpu_ratios):.3f} "
+          f"(range {min(cpu_ratios):.3f} - {max(cpu_ratios):.3f}); the output process: "
+          f"{statistics.median(child_cpu) / frames * 1e3:.3f} ms CPU per frame (median)")
+    med = {part: statistics.median(v) for part, v in spent.items()}
+    print(f"  in the run's own process (medians): open {med['open'] * 1e3:.1f} ms, frames {med['frames'] * 1e3:.1f} ms "
+          f"({med['frames'] / frames * 1e6:.0f} us per frame), close {med['close'] * 1e3:.1f} ms: "
+          f"{sum(med.values()) / statistics.median(plain_s) * 100:.1f} % of the run without live")
+    print(f"  last stream: {got}; load average {load0:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
 
 
 def pacing(watchers: Watchers, duration_s: float | None, process: bool | None) -> None:

@@ -110,12 +110,23 @@ class FleetPacker:
                                ("msgid", "u1"), ("p", self.payload), ("ck", "<u2")])
         self.size = self.frame.itemsize
         self._crc = _AffineCrc(5 + self.plen, cls.crc_extra)
+        self._templates: dict[bytes, np.ndarray] = {}
+
+    def _template(self, sysid: np.ndarray) -> np.ndarray:
+        """Zeroed frames with the header fields that do not change (one per set of systems)."""
+        key = sysid.tobytes()
+        t = self._templates.get(key)
+        if t is None:
+            t = np.zeros(len(sysid), dtype=self.frame)
+            t["stx"], t["len"], t["sys"], t["comp"], t["msgid"] = STX_V1, self.plen, sysid, COMPONENT_ID, self.cls.id
+            self._templates[key] = t
+        return t
 
     def pack(self, sysid: np.ndarray, seq: np.ndarray, fields: dict) -> np.ndarray:
         """(n,) frames as a structured array; fields: payload field -> value or array over systems."""
         n = len(sysid)
-        f = np.zeros(n, dtype=self.frame)
-        f["stx"], f["len"], f["seq"], f["sys"], f["comp"], f["msgid"] = STX_V1, self.plen, seq, sysid, COMPONENT_ID, self.cls.id
+        f = self._template(sysid).copy()
+        f["seq"] = seq
         p = f["p"]
         for k, v in fields.items():
             p[k] = v
@@ -126,9 +137,10 @@ class FleetPacker:
 
 def _clip_int(x, lo, hi, dtype):
     """Rounded, clipped to the field's range, NaN as 0 (np.clip keeps NaN; the cast would not)."""
-    v = np.clip(np.rint(x), lo, hi)
-    v[np.isnan(v)] = 0.0
-    return v.astype(dtype)
+    v = np.array(x, dtype=float)
+    np.rint(v, out=v)
+    np.clip(v, lo, hi, out=v)
+    return np.nan_to_num(v, copy=False, nan=0.0).astype(dtype)
 
 
 def _is_loopback(host: str) -> bool:
@@ -215,6 +227,11 @@ class MavlinkOutput:
         family = socket.AF_INET6 if ":" in self.addr[0] else socket.AF_INET
         self._sock = socket.socket(family, socket.SOCK_DGRAM)
         self._sock.setblocking(False)
+        try:  # connected: no address to look up at each datagram
+            self._sock.connect(self.addr)
+            self._connected = True
+        except OSError:
+            self._connected = False
         self._all = np.arange(self.n)
         self.datagram_bytes = LOOPBACK_DATAGRAM_BYTES if _is_loopback(self.addr[0]) else DATAGRAM_BYTES
 
@@ -350,7 +367,10 @@ class MavlinkOutput:
 
     def _sendto(self, data) -> None:
         try:
-            self._sock.sendto(data, self.addr)
+            if self._connected:
+                self._sock.send(data)
+            else:
+                self._sock.sendto(data, self.addr)
             self.datagrams_sent += 1
         except OSError:  # a full socket buffer, nobody there, no route: drop it, never wait
             self.datagrams_dropped += 1

@@ -33,7 +33,7 @@ from experiments.analysis.live.pacing import LAG_ABS_S, LAG_REL
 _LAYOUT, _FRAME = 1.0, 2.0
 _HEADER = 4  # float64s: kind, payload size (floats or bytes), t_s, handoff wall time
 _PIPE_BYTES = 1 << 20  # the most frames the run may be ahead of the child (Linux; the kernel default elsewhere)
-CHILD_NICE = 10  # the child's niceness at --speed 0 (paced streams keep the parent's priority)
+POLL_S = 0.01  # at --speed 0 the child takes the frames in batches, this often
 HOLD_FRAMES = 16  # at most this many frames queued in the outputs before a send, when the run is ahead
 CLOSE_TIMEOUT_S = 30.0  # what close() waits for the child to drain and close before killing it
 _open_fds: set[int] = set()  # parent-side pipe ends of every live child: a later child closes them
@@ -50,16 +50,19 @@ def _write_all(fd: int, data) -> None:
         view = view[n:]
 
 
-def _read_exact(fd: int, n: int, into: memoryview | None = None, idle=None) -> memoryview | None:
+def _read_exact(fd: int, n: int, into: memoryview | None = None, idle=None, empty=None) -> memoryview | None:
     """n bytes from fd, or None at end of file (also after a partial message). idle(): called every
-    second while nothing comes (the child's check that its parent lives)."""
+    second while nothing comes (the child's check that its parent lives); empty(): called instead
+    of waiting when nothing has come yet (it waits itself)."""
     buf = into if into is not None else memoryview(bytearray(n))
     got = 0
     while got < n:
         try:
             k = os.readv(fd, [buf[got:n]])
         except BlockingIOError:
-            if not select.select([fd], [], [], 1.0)[0] and idle is not None:
+            if got == 0 and empty is not None:
+                empty()
+            elif not select.select([fd], [], [], 1.0)[0] and idle is not None:
                 idle()
             continue
         if k == 0:
@@ -143,11 +146,6 @@ class ChildOutputs:
             try:
                 signal.signal(signal.SIGINT, signal.SIG_IGN)
                 signal.signal(signal.SIGTERM, signal.SIG_DFL)
-                if self.speed == 0.0:  # as fast as possible: the run comes first, the stream takes the spare core
-                    try:
-                        os.nice(CHILD_NICE)
-                    except OSError:
-                        pass
                 for fd in list(_open_fds) + [w_data, r_back]:
                     try:
                         os.close(fd)
@@ -311,9 +309,33 @@ def _child(outputs, meta, r: int, w: int, speed: float, out) -> int:
     stats = {"frames": 0, "max_delay_s": 0.0, "first_sent": None, "last_sent": None, "first_t": None, "last_t": None}
     reported = False
     held = 0
+
+    def flush_all():
+        for o in list(live):
+            flush = getattr(o, "flush", None)
+            if flush is not None:
+                try:
+                    flush()
+                except Exception as e:  # noqa: BLE001
+                    live.remove(o)
+                    print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr, flush=True)
+
+    def empty():
+        """The pipe is drained: send what is held; at speed 0 nap (the run fills the pipe meanwhile,
+        and is not woken out of its core at every frame), else wait for the next frame."""
+        nonlocal held
+        if held:
+            flush_all()
+            held = 0
+        if speed == 0.0:
+            time.sleep(POLL_S)
+            idle()
+        elif not select.select([r], [], [], 1.0)[0]:
+            idle()
+
     try:
         while True:
-            if _read_exact(r, head_view.nbytes, head_view, idle) is None:
+            if _read_exact(r, head_view.nbytes, head_view, idle, empty) is None:
                 break
             kind, size = head[0], int(head[1])
             if kind == _LAYOUT:
@@ -346,15 +368,7 @@ def _child(outputs, meta, r: int, w: int, speed: float, out) -> int:
                 held += 1
             else:
                 held = 0
-                for o in list(live):
-                    flush = getattr(o, "flush", None)
-                    if flush is not None:
-                        try:
-                            flush()
-                        except Exception as e:  # noqa: BLE001
-                            live.remove(o)
-                            print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr,
-                                  flush=True)
+                flush_all()
             now = time.perf_counter()
             delay = now - handoff
             if stats["first_sent"] is None:
