@@ -613,3 +613,43 @@ def test_held_frames_send_the_same_mavlink_bytes():
         streams.append((b"".join(sent), len(sent)))
     assert streams[0][0] == streams[1][0]
     assert streams[1][1] < streams[0][1]
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="the child process needs fork")
+def test_ctrl_c_during_a_live_run_ends_it_and_leaves_no_process(tmp_path):
+    """Ctrl-C (SIGINT to the whole process group, as a terminal sends it) while `dcfsim run --live` streams
+    at wall-clock pace: the run ends interrupted with its log, and neither it nor its output process is left."""
+    import signal
+
+    port = _free_tcp_port()
+    proc = subprocess.Popen([sys.executable, "-m", "experiments.apps.cli", "run", str(CONFIGS / "imav2017.yaml"), "--out",
+                             str(tmp_path / "run"), "--quiet", "--no-plots", "--live", f"tacview:{port}", "--speed", "1"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        c = None
+        for _ in range(3000):
+            try:
+                c = TacviewClient("127.0.0.1", port)
+                break
+            except OSError:
+                time.sleep(0.01)
+        assert c is not None
+        c.read(timeout_s=1.5)  # a second of the stream, then Ctrl-C
+        os.killpg(proc.pid, signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert proc.returncode == 130, err
+    assert "interrupted" in err
+    assert c.frames and c.frames[-1][0] < 30.0
+    end = time.monotonic() + 10
+    while time.monotonic() < end:
+        try:
+            os.killpg(proc.pid, 0)  # anyone left in the run's process group?
+        except ProcessLookupError:
+            break
+        time.sleep(0.05)
+    else:
+        os.killpg(proc.pid, signal.SIGKILL)
+        pytest.fail("a process of the live run outlived it")
