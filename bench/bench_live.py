@@ -45,10 +45,10 @@ IMAV = ROOT / "experiments" / "configs" / "imav2017.yaml"
 # A Tacview client that does the handshake and reads to the end, again and again (one line per stream:
 # frames and bytes), and a UDP listener that reads every datagram (bytes, at the end).
 _READER = r"""
-import socket, sys, time
+import os, socket, sys, time
 from experiments.analysis.live.tacview import client_handshake
-port = int(sys.argv[1])
-while True:
+port, parent = int(sys.argv[1]), os.getppid()
+while os.getppid() == parent:  # ends with the bench, however the bench ends
     try:
         s = socket.create_connection(("127.0.0.1", port), timeout=60)
     except OSError:
