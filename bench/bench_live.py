@@ -239,7 +239,7 @@ def pacing(watchers: Watchers, duration_s: float | None, process: bool | None) -
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="30 s kinematic and 10 s 6-DOF runs, 20 s of pacing")
+    ap.add_argument("--quick", action="store_true", help="30 s kinematic and 25 s 6-DOF runs, 20 s of pacing")
     ap.add_argument("--repeats", type=int, default=5, help="paired repeats per case")
     ap.add_argument("--aircraft", type=int, default=100)
     ap.add_argument("--sixdof-s", type=float, default=None, help="simulated seconds of the 6-DOF run (default 30)")
@@ -249,7 +249,7 @@ def main() -> None:
     args = ap.parse_args()
     process = False if args.in_process else None
     kin_s = 30.0 if args.quick else 150.0
-    six_s = args.sixdof_s if args.sixdof_s is not None else (10.0 if args.quick else 30.0)
+    six_s = args.sixdof_s if args.sixdof_s is not None else (25.0 if args.quick else 30.0)
     w = Watchers()
     try:
         if args.only in (None, "kinematic"):
