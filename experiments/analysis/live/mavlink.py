@@ -10,13 +10,16 @@ own encoder and decode everything with pymavlink's parser.
 
 MAVLink 1 framing (every message used here has an id below 256): fixed-length frames, so a
 message type packs as one array for the whole fleet. Several frames share a UDP datagram (up to
-DATAGRAM_BYTES); MAVLink is a byte stream and ground stations parse datagrams as such.
+DATAGRAM_BYTES, or LOOPBACK_DATAGRAM_BYTES to this machine, where the interface has no Ethernet MTU
+and a datagram costs the same whatever its size); MAVLink is a byte stream and ground stations parse
+datagrams as such.
 
 Units at this edge are MAVLink's: degE7, mm, cm/s, rad (attitude, NED yaw), cdeg, mV, cA, %.
 """
 
 from __future__ import annotations
 
+import ipaddress
 import math
 import re
 import socket
@@ -32,6 +35,7 @@ from experiments.analysis.live.spec import MAVLINK_HOST, MAVLINK_PORT
 from experiments.runfile import reference_radius_m
 
 DATAGRAM_BYTES = 1400  # below the 1500-byte Ethernet MTU with IP and UDP headers
+LOOPBACK_DATAGRAM_BYTES = 16384  # loopback's MTU is 64 KiB; ground stations read datagrams of up to 64 KiB
 STX_V1 = 0xFE
 COMPONENT_ID = 1
 BASE_MODE = (mav.MAV_MODE_FLAG_SAFETY_ARMED | mav.MAV_MODE_FLAG_STABILIZE_ENABLED
@@ -106,12 +110,23 @@ class FleetPacker:
                                ("msgid", "u1"), ("p", self.payload), ("ck", "<u2")])
         self.size = self.frame.itemsize
         self._crc = _AffineCrc(5 + self.plen, cls.crc_extra)
+        self._templates: dict[bytes, np.ndarray] = {}
+
+    def _template(self, sysid: np.ndarray) -> np.ndarray:
+        """Zeroed frames with the header fields that do not change (one per set of systems)."""
+        key = sysid.tobytes()
+        t = self._templates.get(key)
+        if t is None:
+            t = np.zeros(len(sysid), dtype=self.frame)
+            t["stx"], t["len"], t["sys"], t["comp"], t["msgid"] = STX_V1, self.plen, sysid, COMPONENT_ID, self.cls.id
+            self._templates[key] = t
+        return t
 
     def pack(self, sysid: np.ndarray, seq: np.ndarray, fields: dict) -> np.ndarray:
         """(n,) frames as a structured array; fields: payload field -> value or array over systems."""
         n = len(sysid)
-        f = np.zeros(n, dtype=self.frame)
-        f["stx"], f["len"], f["seq"], f["sys"], f["comp"], f["msgid"] = STX_V1, self.plen, seq, sysid, COMPONENT_ID, self.cls.id
+        f = self._template(sysid).copy()
+        f["seq"] = seq
         p = f["p"]
         for k, v in fields.items():
             p[k] = v
@@ -122,9 +137,17 @@ class FleetPacker:
 
 def _clip_int(x, lo, hi, dtype):
     """Rounded, clipped to the field's range, NaN as 0 (np.clip keeps NaN; the cast would not)."""
-    v = np.clip(np.rint(x), lo, hi)
-    v[np.isnan(v)] = 0.0
-    return v.astype(dtype)
+    v = np.array(x, dtype=float)
+    np.rint(v, out=v)
+    np.clip(v, lo, hi, out=v)
+    return np.nan_to_num(v, copy=False, nan=0.0).astype(dtype)
+
+
+def _is_loopback(host: str) -> bool:
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return host == "localhost"
 
 
 def _wrap_pi(a):
@@ -172,6 +195,8 @@ class MavlinkOutput:
         self.rate_hz, self.formation_rate_hz = float(rate_hz), float(formation_rate_hz)
         self._out = out
         self._sock: socket.socket | None = None
+        self.hold = False  # True: frame() keeps a datagram that is not full for the next frame (flush() sends it)
+        self._pending = bytearray()
         self.messages_sent = 0
         self.datagrams_sent = 0
         self.datagrams_dropped = 0
@@ -202,7 +227,13 @@ class MavlinkOutput:
         family = socket.AF_INET6 if ":" in self.addr[0] else socket.AF_INET
         self._sock = socket.socket(family, socket.SOCK_DGRAM)
         self._sock.setblocking(False)
+        try:  # connected: no address to look up at each datagram
+            self._sock.connect(self.addr)
+            self._connected = True
+        except OSError:
+            self._connected = False
         self._all = np.arange(self.n)
+        self.datagram_bytes = LOOPBACK_DATAGRAM_BYTES if _is_loopback(self.addr[0]) else DATAGRAM_BYTES
 
     def _next_seq(self, rows) -> np.ndarray:
         s = self._seq[rows].copy()
@@ -310,31 +341,42 @@ class MavlinkOutput:
         ]
 
     def _send(self, batches) -> None:
-        """The frame's messages in as few datagrams as fit DATAGRAM_BYTES, split between messages."""
-        cur = bytearray()
+        """The frame's messages in as few datagrams as fit datagram_bytes, split between messages."""
+        cur = self._pending
         for f in batches:
             size = f.dtype.itemsize
             data = memoryview(f.tobytes())
             self.messages_sent += len(f)
             while data:
-                room = (DATAGRAM_BYTES - len(cur)) // size * size
+                room = (self.datagram_bytes - len(cur)) // size * size
                 if room == 0:
                     self._sendto(cur)
                     cur = bytearray()
                     continue
                 cur += data[:room]
                 data = data[room:]
-        if cur:
-            self._sendto(cur)
+        self._pending = cur
+        if not self.hold:
+            self.flush()
+
+    def flush(self) -> None:
+        """Send the datagram that frames held back (hold), if any."""
+        if self._pending:
+            self._sendto(self._pending)
+            self._pending = bytearray()
 
     def _sendto(self, data) -> None:
         try:
-            self._sock.sendto(data, self.addr)
+            if self._connected:
+                self._sock.send(data)
+            else:
+                self._sock.sendto(data, self.addr)
             self.datagrams_sent += 1
         except OSError:  # a full socket buffer, nobody there, no route: drop it, never wait
             self.datagrams_dropped += 1
 
     def close(self) -> None:
         if self._sock is not None:
+            self.flush()
             self._sock.close()
             self._sock = None
