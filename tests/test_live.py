@@ -510,7 +510,7 @@ def test_paced_in_a_child_streams_what_the_outputs_stream_in_process_and_leaves_
     seen = {}
     for process in (False, True):
         tv = TacviewOutput(port=0, wait_for_clients=1, wait_timeout_s=20)
-        port = _free_tcp_port()
+        port = _free_port(socket.SOCK_STREAM)
         tv.port = port
         lst, got = _Listener(), []
         th = threading.Thread(target=lambda: got.append(_connect_and_read(port)), daemon=True)
@@ -613,7 +613,7 @@ def test_ctrl_c_during_a_live_run_ends_it_and_leaves_no_process(tmp_path):
     at wall-clock pace: the run ends interrupted with its log, and neither it nor its output process is left."""
     import signal
 
-    port = _free_tcp_port()
+    port = _free_port(socket.SOCK_STREAM)
     proc = subprocess.Popen([sys.executable, "-m", "experiments.apps.cli", "run", str(CONFIGS / "imav2017.yaml"), "--out",
                              str(tmp_path / "run"), "--quiet", "--no-plots", "--live", f"tacview:{port}", "--speed", "1"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
