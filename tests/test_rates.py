@@ -73,3 +73,12 @@ def test_the_demo_modes_decay_at_the_rate_of_their_envelope(demo):
     assert s["predicted_rates"][0] == pytest.approx(11.0 * 10.0 / 900.0)
     assert 0.5 * s["predicted_rates"][0] < rates[0] < 2.0 * s["predicted_rates"][0]
     assert math.isfinite(rates[1])
+
+
+def test_the_summary_of_a_log_without_rows_is_nulls_not_an_error(demo):
+    """A run interrupted before its first logged row (or a truncated file) summarises to nulls with a note.
+    (Regression: IndexError.)"""
+    empty = demo.isel(time=slice(0, 0)).assign_attrs(status="interrupted")
+    s = summarize(empty, 10.0, 10.0)
+    assert s["duration_s"] == 0.0 and s["convergence_time_s"] is None and "interrupted" in s["convergence_note"]
+    assert s["final_phase_error_max_rad"] is None and s["measured_rates"] == [None, None]

@@ -194,7 +194,7 @@ def _edges_by_index(ds: xr.Dataset) -> tuple[list[int], list[tuple[int, int]]]:
 def _predicted_rates(ds: xr.Dataset, edges, n: int, gain_m_per_rad: float):
     """(predicted rates or None, their note, the modes to fit or None for all, which were computed)."""
     a = ds.attrs
-    speed = float(np.nanmean(ds.airspeed_mps.values[0]))
+    speed = float(np.nanmean(ds.airspeed_mps.values[0])) if ds.sizes["time"] else math.nan
     R = reference_radius_m(a)
     if len(edges) <= DENSE_RATE_MAX_EDGES:  # every mode, dense
         pred = predicted_rates(incidence_matrix(edges, n), speed, gain_m_per_rad, R).tolist() if edges else []
@@ -252,7 +252,7 @@ def _holds_and_energy(ds: xr.Dataset, ids, after) -> dict:
         out["rms_altitude_error_m"] = float(np.sqrt(np.nanmean(alt_err**2))) if alt_err.size else None
         out["max_airspeed_error_mps"] = _nanmax(spd_err)
         out["rms_airspeed_error_mps"] = float(np.sqrt(np.nanmean(spd_err**2))) if spd_err.size else None
-    if "energy_used_j" in ds:
+    if "energy_used_j" in ds and ds.sizes["time"]:
         energy = ds.energy_used_j.values[-1] / 3600.0
         out["energy_used_wh"] = {str(ids[q]): float(energy[q]) for q in range(len(ids))}
         out["final_soc"] = {str(ids[q]): float(ds.soc.values[-1, q]) for q in range(len(ids))}

@@ -148,8 +148,19 @@ def netcdf_bytes(ds: xr.Dataset) -> bytes:
     file object is collected, which ends in a segmentation fault; in memory nothing can fail that way,
     and the bytes then go to disk through a plain write that fails cleanly."""
     buf = io.BytesIO()
-    ds.to_netcdf(buf, engine="h5netcdf")
+    with _local_write_lock():
+        ds.to_netcdf(buf, engine="h5netcdf")
     return buf.getvalue()
+
+
+def _local_write_lock():
+    """Inside a Dask worker xarray would lock the write through the cluster, keyed by the file object, which
+    the scheduler cannot know for a buffer in memory: the buffer is this process's own, a local lock does."""
+    try:
+        import dask
+    except ImportError:
+        return contextlib.nullcontext()
+    return dask.config.set(scheduler="synchronous")
 
 
 def write_dataset(path: Path, ds: xr.Dataset) -> None:
