@@ -21,7 +21,10 @@ WGS84_E2 = WGS84_F * (2.0 - WGS84_F)
 
 
 def wrap_pi(angle):
-    """Wrap angles (arrays or floats) to [-pi, pi)."""
+    """Wrap angles (arrays or floats) to [-pi, pi). A Python float stays one (the same arithmetic: a node's
+    few rows a task are cheaper in floats than in arrays)."""
+    if type(angle) is float:
+        return (angle + math.pi) % (2.0 * math.pi) - math.pi
     return (np.asarray(angle) + np.pi) % (2.0 * np.pi) - np.pi
 
 

@@ -78,6 +78,12 @@ class ConsensusLaw:
         return np.clip(u, -m, m)
 
     def radius_correction(self, theta_i, theta_j, offset_rad, owner, n: int) -> np.ndarray:
+        if n == 1 and isinstance(theta_j, list):  # one node's rows as floats: the same sums, without arrays
+            total = 0.0
+            for ti, tj, d in zip(theta_i, theta_j, offset_rad):
+                total += wrap_pi(ti - tj - d)
+            m, u = self.settings.max_radius_change_m, self._minus_sk * total
+            return [min(max(u, -m), m)]
         total = np.bincount(owner, self.errors(theta_i, theta_j, offset_rad), n) if len(owner) else np.zeros(n)
         return self.saturate(self._minus_sk * total)
 

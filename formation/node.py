@@ -212,8 +212,7 @@ class FormationNode:
             theta_js.append(theta_j)
             offsets.append(row.offset_rad)
         used = len(theta_js)
-        u = float(self.law.radius_correction(np.full(used, theta_now), np.array(theta_js, dtype=float),
-                                             np.array(offsets, dtype=float), np.zeros(used, dtype=np.intp), 1)[0])
+        u = float(self.law.radius_correction([theta_now] * used, theta_js, offsets, [0] * used, 1)[0])
         self.u_r_m = u
         out = TaskOutput(u, st.radius_m + u, used, joins)
         if own.fix or not st.send_requires_fix:
