@@ -7,13 +7,16 @@ import math
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given
+from hypothesis.strategies import floats as st_floats
+from hypothesis.strategies import sampled_from as st_sampled_from
 
 from autopilot.sensors import Gps, GpsSettings
 from experiments.cli import main
 from experiments.config import parse_config
 from experiments.outputs import read_dataset
 from experiments.runner import simulate
-from formation.node import FormationNode, Kind, Message, NodeSettings, OwnSense
+from formation.node import FormationNode, Kind, Message, NodeSettings, OwnSense, quantise
 from formation.radio import BurstSettings, Radio, RadioSettings
 
 from .conftest import CONFIGS, REPO
@@ -133,6 +136,30 @@ def test_theta_goes_on_the_air_in_tenths_of_a_degree():
     assert deg10 == pytest.approx(123.0, abs=1e-9)  # an int16 of tenths: 12.3 degrees
     exact = FormationNode(1, SETTINGS, {2: 0.0}).periodic(0.0, own_at(math.radians(12.34567)))
     assert exact.outbox[0].theta_rad == pytest.approx(math.radians(12.34567), abs=1e-12)
+
+
+@pytest.mark.parametrize("deg, tenths", [(12.36, 124), (12.34, 123), (-12.36, -124), (-12.34, -123),
+                                          (179.97, -1800), (0.06, 1), (-0.06, -1)])
+def test_theta_on_the_air_is_rounded_to_the_nearest_tenth_not_truncated(deg, tenths):
+    # 12.36 deg rounds to 12.4 and truncates (int16 cast) to 12.3; -12.36 rounds to -12.4, truncates to
+    # -12.3; 179.97 rounds to 180.0 (the same angle as -180.0: compared modulo 360 deg), truncates to 179.9
+    st = NodeSettings(**{**SETTINGS.__dict__, "phase_quantum_rad": math.radians(0.1)})
+    out = FormationNode(1, st, {2: 0.0}).periodic(0.0, own_at(math.radians(deg)))
+    on_air = out.outbox[0].theta_rad
+    deg10 = math.degrees(on_air) * 10
+    assert math.remainder(deg10 - tenths, 3600.0) == pytest.approx(0.0, abs=1e-9)
+    assert -math.pi - 1e-12 <= on_air <= math.pi + 1e-12
+
+
+@given(theta=st_floats(-50.0, 50.0), quantum_deg=st_sampled_from([0.1, 0.5, 1.0, 7.0]))
+def test_theta_on_the_air_is_within_half_a_quantum(theta, quantum_deg):
+    """|on_air - theta| <= q / 2 (wrapped) for any phase and quantum, and on_air is a whole number of quanta."""
+    q = math.radians(quantum_deg)
+    on_air = quantise(theta, q)
+    assert abs(math.remainder(on_air - theta, 2 * math.pi)) <= q / 2 * (1 + 1e-9)
+    assert on_air / q == pytest.approx(round(on_air / q), abs=1e-6)
+    assert abs(on_air) <= math.pi + q / 2
+    assert quantise(theta, 0.0) == theta  # 0: exact
 
 
 def test_node_stops_using_its_own_phase_once_its_fix_is_too_old():
