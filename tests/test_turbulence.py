@@ -174,6 +174,55 @@ def test_the_three_correlations_at_zero_and_large_separation():
     assert not np.array_equal(ind[:, :, 0], ind[:, :, 1])
 
 
+FLEET_SEPARATIONS_M = (10.0, 30.0, 60.0, 5.0 * SCALES.length_u_m)
+
+
+def _fleet_pair_correlation(correlation, separations=FLEET_SEPARATIONS_M, pairs=500, draws=6):
+    """Correlation coefficient of each gust component (east, north, up) between aircraft of one FleetAir
+    `r` apart along east, pooled over `draws` fleets of `pairs` random reference aircraft each (spread
+    over 100 km, so the pairs are effectively independent): {r: rho (3,)}."""
+    num = {r: np.zeros(3) for r in separations}
+    den = {r: np.zeros(3) for r in separations}
+    m = len(separations) + 1
+    for seed in range(draws):
+        p = np.random.default_rng(2000 + seed).uniform(-5e4, 5e4, (3, pairs))
+        p[2] = 50.0
+        pos = np.concatenate([p] + [p + np.array([[r], [0.0], [0.0]]) for r in separations], axis=1)
+        g = _air(correlation, seed, n=m * pairs).gust(3.0, *pos)
+        g0 = g[:, :pairs]
+        for k, r in enumerate(separations, start=1):
+            g1 = g[:, k * pairs:(k + 1) * pairs]
+            num[r] += np.sum(g0 * g1, axis=1)
+            den[r] += np.sqrt(np.sum(g0 * g0, axis=1) * np.sum(g1 * g1, axis=1))
+    return {r: num[r] / den[r] for r in separations}
+
+
+def test_spatial_fleet_air_decorrelates_with_separation_as_dryden_says():
+    """FleetAir(spatial), not the bare field: each aircraft must meet the gust at its own position, so the
+    gust correlation between two aircraft falls with their separation along the Dryden functions (east
+    component longitudinal, f = exp(-r / L_u); north and up lateral, g with L_u and L_w), reaches ~0 far
+    beyond L_u, and stays below the identical bound (1.0 at every separation) at any r > 0.
+
+    Bound 0.08 on |rho - theory|: the per-draw spread of rho over these six draws was measured at up to
+    0.049 (up component at 5 L_u), so 0.02 for the pooled six; 0.08 is four of those. The draws are fixed
+    (seeded), so the test is deterministic; it is the bound a correct field passes by a margin, not a fit.
+    """
+    s = SCALES
+    spatial = _fleet_pair_correlation("spatial")
+    identical = _fleet_pair_correlation("identical", separations=FLEET_SEPARATIONS_M[:1] + FLEET_SEPARATIONS_M[-1:],
+                                        draws=1)
+    for r, rho in spatial.items():
+        theory = np.array([correlation_longitudinal(r, s.length_u_m), correlation_lateral(r, s.length_u_m),
+                           correlation_lateral(r, s.length_w_m)])
+        assert np.all(np.abs(rho - theory) < 0.08), (r, rho, theory)
+        assert np.all(rho < 1.0 - 0.02), (r, rho)  # strictly less correlated than one gust for all
+    assert np.all(np.abs(spatial[FLEET_SEPARATIONS_M[-1]]) < 0.1)  # far beyond L_u: uncorrelated
+    rows = np.array([spatial[r] for r in FLEET_SEPARATIONS_M])
+    assert np.all(np.diff(rows, axis=0) < 0.0), rows  # falls with separation, each component
+    for r, rho in identical.items():  # the identical bound: one gust, correlation 1 at any separation
+        assert np.allclose(rho, 1.0, rtol=0, atol=1e-12), (r, rho)
+
+
 def test_same_seed_same_field_different_seed_another():
     p = np.random.default_rng(0).uniform(-500, 500, (3, 50))
     a, b, c = (_air("spatial", seed, n=50).gust(12.5, *p) for seed in (3, 3, 4))
