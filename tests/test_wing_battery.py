@@ -28,6 +28,40 @@ AIRCRAFT = Path(__file__).resolve().parents[1] / "aircraft"
 POWER_XML = AIRCRAFT / "wing15" / "Systems" / "power.xml"
 
 
+# Panasonic NCR18650B datasheet: 3.2 Ah minimum capacity a cell (3.35 Ah typical); the packs are
+# cells in series x cells in parallel, and only the parallel cells add capacity.
+DATASHEET_CELL_AH = 3.2
+CELLS_IN_PARALLEL = {"3S1P": 1, "3S2P": 2}
+
+
+def test_pack_capacity_is_the_datasheet_figure():
+    root = ET.parse(POWER_XML).getroot()
+    defaults = {p.text.strip(): float(p.get("value")) for p in root.iter("property") if p.get("value") is not None}
+    assert defaults["electrical/battery/capacity-c"] == DATASHEET_CELL_AH * 3600.0 * 1  # the XML's 3S1P default
+    assert defaults["electrical/battery/series"] == 3
+    for name, parallel in CELLS_IN_PARALLEL.items():
+        assert pack(name).capacity_pack_c == pytest.approx(DATASHEET_CELL_AH * 3600.0 * parallel, rel=1e-12)
+
+
+@pytest.mark.parametrize("pack_name", sorted(CELLS_IN_PARALLEL))
+def test_jsbsim_soc_falls_by_the_charge_drawn_over_the_datasheet_capacity(pack_name):
+    # Held down at 60 % throttle for 2 s: the SOC the JSBSim pack reports falls by the charge it drew
+    # (the integral of its own current, summed here frame by frame) over 3.2 Ah x the parallel cells.
+    w = JSBSimWing(WingParams(pack=pack_name), WingInit(airspeed_mps=0.0, alpha_rad=0.0, up_m=0.5, soc=0.8,
+                                                        settle_s=0.0), seed=0)
+    w.hold_down(True)
+    w.set_throttle(0.6)
+    q = 0.0
+    for _ in range(int(2.0 / w.dt_s)):
+        w.step(1)
+        q += w.state().current_a * w.dt_s
+    s = w.state()
+    assert q > 2.0 * 2.0  # several amps for 2 s: a drain well above the rounding
+    assert s.charge_drawn_c == pytest.approx(q, rel=1e-9)
+    capacity_c = DATASHEET_CELL_AH * 3600.0 * CELLS_IN_PARALLEL[pack_name]
+    assert 0.8 - s.soc == pytest.approx(q / capacity_c, rel=1e-9)
+
+
 # ------------------------------------------------------------------ Python reference
 def test_charge_is_integral_of_current():
     b = Battery(pack("3S1P"))
@@ -170,7 +204,10 @@ def test_jsbsim_model_alone_drains_its_battery_when_the_motor_runs(tmp_path):
     # What the pack integrated is the current and power it reports, step by step.
     assert s1["charge-used-c"] == pytest.approx(q_on, rel=1e-9)
     assert s1["energy-used-j"] == pytest.approx(e_on, rel=1e-9)
-    assert s0["soc"] - s1["soc"] == pytest.approx(q_on / out["capacity_c"], rel=1e-9)
+    # The state of charge against the datasheet, not against a capacity read back from the same model:
+    # Panasonic NCR18650B, 3.2 Ah a cell (the minimum rating), the default pack 3S1P, one cell in parallel.
+    assert out["capacity_c"] == pytest.approx(DATASHEET_CELL_AH * 3600.0 * 1, rel=1e-12)
+    assert s0["soc"] - s1["soc"] == pytest.approx(q_on / (DATASHEET_CELL_AH * 3600.0 * 1), rel=1e-9)
     # Motor off: only the avionics (3 W) drain it.
     q_off, e_off = out["motor_off"]
     assert e_off / 5.0 == pytest.approx(3.0, rel=1e-6)
