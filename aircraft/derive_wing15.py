@@ -5,6 +5,10 @@ default model, aircraft/wing15 (aircraft/wing15_zagi keeps the Zagi-based set it
     python aircraft/derive_wing15.py            # writes aircraft/wing15/aero.xml, prints a summary
     python aircraft/derive_wing15.py --check    # exit 1 if the committed file differs
 
+Beside its output the script records the file's SHA-256 (aircraft/wing15/aero.xml.sha256, in the
+format of sha256sum), so that a fast test can tell a hand edit of aero.xml from a regenerated file
+without re-deriving it (tests/test_wing_aero.py).
+
 Geometry (aircraft/README.md): span 1.50 m, area 0.33 m^2, taper 0.5, leading-edge sweep 25 deg,
 winglets 2 x 0.015 m^2 (0.12 m tall), MH 45 section, elevons of 20 % chord from 0.15 m to the tip.
 Estimates (E) of this script: washout 3 deg (linear, tip nose down), winglet section NACA 0008,
@@ -42,6 +46,18 @@ import aerosandbox as asb
 
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "wing15" / "aero.xml"
+
+
+def sha256_path(out: Path) -> Path:
+    """Where the SHA-256 of an output file is recorded: beside it, ``<name>.sha256``."""
+    return out.with_name(out.name + ".sha256")
+
+
+def sha256_record(text: str, name: str) -> str:
+    """The record of the file's bytes (UTF-8), as sha256sum prints it: '<hex digest>  <name>'."""
+    import hashlib
+
+    return f"{hashlib.sha256(text.encode('utf-8')).hexdigest()}  {name}\n"
 
 # --- geometry (aircraft/README.md) ---
 SPAN_M = 1.50
@@ -461,13 +477,18 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     d = derive()
     text = render(d)
+    record = sha256_record(text, args.out.name)
     if args.check:
         same = args.out.read_text() == text
         print("aero.xml is what the script writes" if same else "aero.xml differs from what the script writes")
-        return 0 if same else 1
+        recorded = sha256_path(args.out).read_text() if sha256_path(args.out).exists() else None
+        if recorded != record:
+            print(f"{sha256_path(args.out).name} is not the SHA-256 of what the script writes")
+        return 0 if same and recorded == record else 1
     tmp = args.out.with_suffix(".xml.tmp")
     tmp.write_text(text)
     tmp.replace(args.out)
+    sha256_path(args.out).write_text(record)
     print(summary(d))
     return 0
 

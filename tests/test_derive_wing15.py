@@ -32,7 +32,11 @@ def derived(derive):
 
 
 def test_committed_aero_xml_is_what_the_script_writes(derive, derived):
-    assert (DEFAULT_AIRCRAFT_DIR / "wing15" / "aero.xml").read_text() == derive.render(derived)
+    text = derive.render(derived)
+    assert (DEFAULT_AIRCRAFT_DIR / "wing15" / "aero.xml").read_text() == text
+    # and the SHA-256 the script records beside it (checked fast by tests/test_wing_aero.py) is that text's
+    out = DEFAULT_AIRCRAFT_DIR / "wing15" / "aero.xml"
+    assert derive.sha256_path(out).read_text() == derive.sha256_record(text, "aero.xml")
 
 
 def test_model_cg_is_the_derivation_cg(derive, derived):

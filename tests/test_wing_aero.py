@@ -24,6 +24,20 @@ def _design_cg_x_m() -> float:
     return float(re.search(r"CG at x ([0-9.]+) m", text).group(1))
 
 
+def test_committed_aero_xml_is_the_file_the_derive_script_recorded():
+    """aero.xml is written only by aircraft/derive_wing15.py, which records its SHA-256 beside it: a hand
+    edit (or a merge that touched it) without re-deriving fails here in milliseconds. Regenerate with
+    ``python aircraft/derive_wing15.py`` (the slow tests/test_derive_wing15.py checks the script's output
+    and this record agree)."""
+    import hashlib
+
+    aero = DEFAULT_AIRCRAFT_DIR / MODEL / "aero.xml"
+    digest, name = (DEFAULT_AIRCRAFT_DIR / MODEL / "aero.xml.sha256").read_text().split()
+    assert name == "aero.xml"
+    assert hashlib.sha256(aero.read_bytes()).hexdigest() == digest, (
+        "aircraft/wing15/aero.xml is not what aircraft/derive_wing15.py wrote: regenerate it with the script")
+
+
 def test_loads_quietly_with_the_default_power_system(capfd):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
