@@ -435,7 +435,7 @@ def test_each_aircraft_and_link_draws_its_own_numbers():
     assert np.all(np.isfinite(fixes[0][-1])) and np.std(fixes[0][-100:, 0]) > 0.1
     np.testing.assert_array_equal(fixes[0], fixes[1])
     # the radio: the same messages on 1 -> 2, with other traffic interleaved in one run only
-    delivered = []
+    delivered, links = [], []
     for cfg, others in ((base, False), (more, True)):
         radio = DistributedFormation(cfg, build_gps(cfg)).radio
         got = []
@@ -447,7 +447,17 @@ def test_each_aircraft_and_link_draws_its_own_numbers():
                 radio.send(theta_msg(1, 2, 0.0, k * 0.02), k, 10.0)
             got += [(k, m.stamp_s) for m in radio.deliver(k) if (m.src, m.dst) == (1, 2)]
         delivered.append(got)
-    assert 0 < len(delivered[0]) < 120  # some lost (2 %), some jittered
+        links.append(radio.links[(1, 2)])
+    # 120 messages on 1 -> 2 at 2 % loss, none left in flight (delay 1-2 ticks, the last sent at tick
+    # 2975): every message is delivered or dropped, each delivered once, and the drops are Binomial(120,
+    # 0.02), mean 2.4: more than 12 has probability 1e-6 (scipy.stats.binom.sf(12, 120, 0.02)), the bound.
+    # With this seed the link does lose some (a check that the loss is on; P(none) = 0.98^120 = 9 %).
+    st = links[0]
+    assert st.sent == 120 and st.delivered + st.dropped == 120 and st.dropped_range == st.dropped_rate == 0
+    assert len(delivered[0]) == st.delivered == len(set(delivered[0]))
+    assert 1 <= st.dropped <= 12
+    # each delivered after latency + jitter, 0.02-0.03 s, rounded up to whole 0.02 s ticks: 1 or 2 ticks
+    assert {k - round(stamp / 0.02) for k, stamp in delivered[0]} <= {1, 2}
     assert delivered[0] == delivered[1]
 
 
