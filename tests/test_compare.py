@@ -15,6 +15,7 @@ from experiments.metrics import convergence_time
 from experiments.runner import simulate
 
 from .conftest import CONFIGS
+from .png_checks import assert_png_figure
 
 
 @pytest.fixture(scope="module")
@@ -76,7 +77,12 @@ def test_compare_command_writes_compare_json_overlays_and_report(tmp_path):
     images = [line[line.index("(") + 1:-1] for line in report.splitlines() if line.startswith("![")]
     assert {Path(p).name for p in images} == {"compare_trajectories.png", "compare_phase_errors.png",
                                               "compare_radius.png", "compare_bank.png"}
-    assert all((out / p).stat().st_size > 10_000 for p in images)
+    # each overlay at its figsize (experiments/compare.py) x 110 dpi, with both models' lines on it
+    # (kinematic tab:blue, 6-DOF tab:orange), the area (tab:red) and the circle (black) on the map
+    sizes = {"compare_trajectories.png": (6.6, 6.6)}
+    for p in images:
+        extra = ["tab:red", "k"] if Path(p).name == "compare_trajectories.png" else []
+        assert_png_figure(out / p, sizes.get(Path(p).name, (8.5, 4)), ["tab:blue", "tab:orange"] + extra)
 
 
 def test_compare_rejects_a_bad_roll_lag(tmp_path, capsys):

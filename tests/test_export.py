@@ -12,6 +12,7 @@ from experiments.export import compass_deg, enu_to_geodetic
 from experiments.outputs import read_dataset
 
 from .conftest import CONFIGS
+from .png_checks import assert_png_figure
 
 KML_NS = {"k": "http://www.opengis.net/kml/2.2"}
 ORIGIN = (43.5649, 1.4816, 150.0)  # imav2017's origin (the config default)
@@ -107,8 +108,13 @@ def test_replot_and_gif_from_the_saved_run(run_dir):
     from PIL import Image
 
     assert main(["plot", str(run_dir), "--gif"]) == 0
-    for name in ("trajectories.png", "phase_errors.png", "overview.png"):
-        assert (run_dir / "plots" / name).stat().st_size > 10_000
+    # each figure at its figsize (experiments/plots.py) x 110 dpi, with the lines it draws: the three
+    # aircraft (colour cycle C0-C2), the allowed area (tab:red) and the circle (black); the two edges
+    cycle = ["C0", "C1", "C2"]
+    plots = run_dir / "plots"
+    assert_png_figure(plots / "trajectories.png", (6.4, 6.4), cycle + ["tab:red", "k"])
+    assert_png_figure(plots / "phase_errors.png", (8, 4), cycle[:2])
+    assert_png_figure(plots / "overview.png", (13, 6), cycle + ["tab:red", "k"])
     with Image.open(run_dir / "plots" / "animation.gif") as gif:
         assert gif.format == "GIF"
         assert gif.n_frames == 11  # 20 s at one frame per 2 s of flight, both ends included

@@ -32,7 +32,12 @@ def test_summary_timing_adds_up(tmp_path):
     parts = t["dataset_s"] + t["netcdf_s"] + t["metrics_s"] + t["plots_s"]
     assert parts <= t["output_s"]  # output_s is the parts plus the summary writes
     assert t["config_dump_s"] + s["wall_time_s"] + t["output_s"] < wall  # all inside the process's lifetime
-    assert t["plots_s"] > 0.0
+    # plots_s times the writing of the figures: the first and the last figure files were completed inside
+    # it, so it is at least the spread of their modification times (ns clock; a few tenths of a second
+    # for these figures), a bound a zero or misplaced timer fails
+    stamps = sorted(p.stat().st_mtime_ns for p in (tmp_path / "plots").glob("*.png"))
+    assert len(stamps) >= 5
+    assert t["plots_s"] >= (stamps[-1] - stamps[0]) * 1e-9
 
 
 def test_sigint_keeps_the_log_and_an_interrupted_summary(tmp_path):
