@@ -158,8 +158,15 @@ def test_imav2017_in_6dof_holds_altitude_and_airspeed_and_converges(tmp_path, ve
     assert s["max_airspeed_error_mps"] <= 1.0
     assert s["final_phase_error_max_rad"] <= 0.05
     assert not s["left_area"]
-    assert all(0.5 < e < 5.0 for e in s["energy_used_wh"].values())  # ~30 W for 150 s is 1.25 Wh
+    # energy per aircraft: measured over seeds 2017 / 1 / 2 x the three aircraft (this release), TECS
+    # 1.128-1.135 Wh (mean 1.131, std 0.002), classic 1.144-1.151 Wh (mean 1.146, std 0.002): about 27 W
+    # for 150 s. Bound: the mean +-0.015 Wh (7 std; 1.3 % of the energy), each vertical its own
+    lo, hi = ENERGY_WH_BOUNDS[vertical]
+    assert all(lo < e < hi for e in s["energy_used_wh"].values()), s["energy_used_wh"]
     assert (out / "plots" / "sixdof.png").stat().st_size > 0
+
+
+ENERGY_WH_BOUNDS = {"tecs": (1.131 - 0.015, 1.131 + 0.015), "classic": (1.146 - 0.015, 1.146 + 0.015)}
 
 
 def test_autopilot_config_defaults_are_the_design_defaults():
@@ -188,8 +195,12 @@ def test_roll_lag_of_the_zagi_wing_is_its_designed_bandwidth():
     assert tau == pytest.approx(2 * t.roll_zeta / t.roll_wn, rel=0.25)
 
 
-# Tolerances of the 6-DOF against the kinematic baseline (no wind): convergence time within 25 % (the
-# issue's bar); phase-error histories after engage within 0.1 rad everywhere and 0.03 rad RMS. Measured
+# Tolerances of the 6-DOF against the kinematic baseline (no wind): convergence time within 6 % (was the
+# issue's 25 % bar; re-measured on this release over seeds 2017 / 1 / 2, 6-DOF over kinematic: imav2017
+# 1.020 / 1.014 / 1.029, imav2017_spread 1.014 / 0.755 / 1.005. The 0.755 is one threshold crossing: on
+# seed 1 the kinematic run's worst edge re-crosses the 0.05 rad tolerance at 31.0 s against 23.4 s; this
+# test flies the config's seed, 2017, where the ratios are 1.020 and 1.014. 6 % is twice the largest
+# deviation of the other draws, 0.029); phase-error histories after engage within 0.1 rad everywhere and 0.03 rad RMS. Measured
 # here (TECS): 28.7 s against 28.7 s and 22.9 s against 22.7 s; 0.024-0.029 rad max and 0.005 rad RMS
 # (the two models share the seed, so the GPS noise and the radio draws; what differs is the airframe:
 # bank dynamics beyond a first-order lag, altitude and airspeed excursions of 0.5 m and 0.5 m/s). The
@@ -211,7 +222,7 @@ def test_6dof_matches_the_kinematic_baseline_with_matched_roll_lag(name):
     sk = summarize(kin, f.max_radius_change_m, f.gain_m_per_rad)
     sj = summarize(six, f.max_radius_change_m, f.gain_m_per_rad)
     assert sk["status"] == sj["status"] == "ok"
-    assert sj["convergence_time_s"] == pytest.approx(sk["convergence_time_s"], rel=0.25)
+    assert sj["convergence_time_s"] == pytest.approx(sk["convergence_time_s"], rel=0.06)
     after = kin.time.values >= f.engage_s
     diff = np.abs(kin.edge_error_rad.values - six.edge_error_rad.values)[after]
     assert diff.max() < 0.1

@@ -179,8 +179,8 @@ def test_6dof_matches_the_kinematic_baseline_in_steady_wind(name):
 # correlation: independent) is no longer a match: the kinematic model
 # flies the steady wind only, and every JSBSim wing draws its own gusts, so aircraft 30-60 m apart feel
 # uncorrelated turbulence although the Dryden length scale at 50 m is ~190 m (a pessimistic case for a
-# formation). What is pinned is bounded degradation, measured here: steady phase-error RMS 0.21-0.22 rad
-# (kinematic 0.024), band 0.45-0.51 rad, radius band 6.2-6.4 m, no area exit. The vertical control splits
+# formation). What is pinned is bounded degradation (figures below, LIGHT_TURBULENCE_MEDIAN_BOUNDS),
+# no area exit. The vertical control splits
 # the gusts differently: the classic loops hold altitude (0.93 m) and let the airspeed go (1.65 m/s), the
 # TECS trades the two (2.17 m, 0.95 m/s). The bounds leave ~30 % over those values; moderate turbulence
 # (band 3.1 rad: the formation is lost) is beyond them.
@@ -191,6 +191,17 @@ GUST_HOLD_BOUNDS = {"classic": (1.2, 2.1), "tecs": (2.8, 1.25)}  # max altitude 
 # 0.78 / 1.61, classic 0.94 / 0.92 / 1.10 and 1.39 / 1.15 / 1.23. One draw (the bounds were set on seed
 # 2017 of the Zagi-based wing) fails either wing at one seed or another; the median of three is held.
 GUST_SEEDS = (2017, 1, 2)
+# The formation's degradation, re-measured on this release over the same three draws x both verticals
+# (6 runs): phase band 0.48 / 0.44 / 0.25 rad (TECS), 0.49 / 0.42 / 0.34 (classic), mean 0.40, std 0.095;
+# radius band 5.34 / 3.67 / 5.67 m and 5.23 / 4.99 / 5.71 m, mean 5.10, std 0.75; steady RMS 0.22 / 0.15 /
+# 0.13 and 0.22 / 0.13 / 0.15 rad, mean 0.164, std 0.036. The per-draw bounds (band 0.6 rad, radius band
+# 8 m, RMS 0.27 rad) sit near mean + 2-4 std of one draw and are kept. The median of three draws scatters
+# less: std about 1.25 std / sqrt(3) (0.069 rad, 0.54 m, 0.026 rad); it is held within mean +-3 of those,
+# on both sides (the gusts must be felt, too). For the phase band the upper side (0.61) adds nothing to
+# the per-draw 0.6: the draws' spread supports no tighter bound there; its lower side is new.
+LIGHT_TURBULENCE_MEDIAN_BOUNDS = {"phase_band_rad": (0.40 - 3 * 0.069, 0.40 + 3 * 0.069),
+                                  "radius_band_m": (5.10 - 3 * 0.54, 5.10 + 3 * 0.54),
+                                  "steady_rms_rad": (0.164 - 3 * 0.026, 0.164 + 3 * 0.026)}
 
 
 @pytest.mark.slow
@@ -198,7 +209,7 @@ GUST_SEEDS = (2017, 1, 2)
 def test_6dof_in_light_turbulence_degrades_boundedly(vertical):
     from experiments.metrics import summarize
 
-    alts, speeds = [], []
+    alts, speeds, bands, radius_bands, rms = [], [], [], [], []
     for seed in GUST_SEEDS:
         cfg = load_config(CONFIGS / "turbulence_light.yaml", [f"autopilot.vertical={vertical}", "wind.turbulence.source=jsbsim",
                                                               "wind.turbulence.correlation=independent", f"seed={seed}"])
@@ -209,12 +220,19 @@ def test_6dof_in_light_turbulence_degrades_boundedly(vertical):
         steady_rms = float(np.sqrt(np.mean(six.edge_error_rad.values[_steady(six)] ** 2)))
         assert steady_rms < 0.27
         assert mj["phase_error_band_rad"] < 0.6 and mj["radius_error_band_m"] < 8.0
+        bands.append(mj["phase_error_band_rad"])
+        radius_bands.append(mj["radius_error_band_m"])
+        rms.append(steady_rms)
         # the gusts are what differs: the same scenario without them is the steady-wind match above
         assert steady_rms > 4 * float(np.sqrt(np.mean(kin.edge_error_rad.values[_steady(kin)] ** 2)))
         alts.append(sj["max_altitude_error_m"])
         speeds.append(sj["max_airspeed_error_mps"])
     alt_bound, speed_bound = GUST_HOLD_BOUNDS[vertical]
     assert np.median(alts) < alt_bound and np.median(speeds) < speed_bound
+    # the median of the three draws, both sides (LIGHT_TURBULENCE_MEDIAN_BOUNDS: from the measured spread)
+    for name, values in (("phase_band_rad", bands), ("radius_band_m", radius_bands), ("steady_rms_rad", rms)):
+        lo, hi = LIGHT_TURBULENCE_MEDIAN_BOUNDS[name]
+        assert lo < np.median(values) < hi, (name, values)
 
 
 def test_history_gap_is_taken_on_the_circle_not_across_the_wrap():
