@@ -117,7 +117,11 @@ def test_compare_rejects_a_bad_roll_lag(tmp_path, capsys):
 #   phase rate, changes around the circle, and the consensus leaves a steady oscillation of 0.05-0.09
 #   rad that straddles 0.05; the 0.05 rad time then measures when that oscillation happens to dip under
 #   the line (56 s against 50-130 s for nearly identical histories), not how fast the formation converges.
-#   Within 25 %, as without wind.
+#   The median ratio 6-DOF / kinematic over the four draws, re-measured on this release: wind_3 1.009 /
+#   1.009 / 0.976 / 1.000 (median 1.005), wind_5 0.668 / 0.919 / 0.893 / 0.892 (median 0.893: the 6-DOF
+#   comes down faster in 5 m/s, a bias, not scatter). Held within 15 % of 1 (was 25 %): the largest
+#   median offset, 0.107, plus three times the scatter of a median of four draws (robust std of one draw
+#   about 0.02, of the median 1.25 x 0.02 / 2 = 0.0125).
 # - The whole history after engage is held to RMS 0.15 rad (no wind: 0.03): at 3 m/s edge 1-2 engages
 #   near 180 degrees, where the wrap makes the first seconds of the transient sensitive, and the 6-DOF
 #   transient comes down 2-3 s earlier (compare_phase_errors.png of `dcfsim compare`); the gap peaks at
@@ -126,7 +130,7 @@ def test_compare_rejects_a_bad_roll_lag(tmp_path, capsys):
 #   bands within 0.03 rad and 0.5 m of the kinematic ones. Here the models must agree: the same
 #   wind triangle, the same GVF, the same consensus.
 WIND_SEEDS = (2017, 1, 2, 3)
-WIND_TOLERANCES = {"conv_tol_rad": 0.1, "conv_rel": 0.25, "gap_rms_rad": 0.15, "steady_gap_max_rad": 0.06,
+WIND_TOLERANCES = {"conv_tol_rad": 0.1, "conv_rel": 0.15, "gap_rms_rad": 0.15, "steady_gap_max_rad": 0.06,
                    "steady_gap_rms_rad": 0.02, "band_rad": 0.03, "radius_band_m": 0.5}
 
 
