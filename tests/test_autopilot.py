@@ -192,7 +192,11 @@ def test_roll_lag_of_the_zagi_wing_is_its_designed_bandwidth():
     cfg = load_config(CONFIGS / "imav2017_zagi.yaml")
     tau = fit_roll_lag(cfg)
     t = DesignTargets(**cfg.autopilot.design_targets())
-    assert tau == pytest.approx(2 * t.roll_zeta / t.roll_wn, rel=0.25)
+    # measured over seeds 2017 / 1 / 2 / 3: tau / (2 zeta / wn) = 1.105 / 1.110 / 1.120 / 1.162 (mean 1.124,
+    # std 0.025): the servo lag, the tick and the sideslip add ~12 % to the reduced design's lag. Bound:
+    # mean + 3 std = 1.2, i.e. within 20 % (was 25 %); the fast tests/test_sixdof_smoke.py holds the loop
+    # to the design itself
+    assert tau == pytest.approx(2 * t.roll_zeta / t.roll_wn, rel=0.20)
 
 
 # Tolerances of the 6-DOF against the kinematic baseline (no wind): convergence time within 6 % (was the
