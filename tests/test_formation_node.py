@@ -257,3 +257,26 @@ def test_graph_checks():
         RadiusConsensus([(0, 1), (1, 2)], 3, 0.0, 10.0, 10.0, 1)  # a tree: no warning
         with pytest.raises(GraphCycleWarning):
             RadiusConsensus([(0, 1), (1, 2), (2, 0)], 3, 0.0, 10.0, 10.0, 1)
+
+
+def test_on_an_ellipse_the_phase_is_the_arc_length_one_not_the_polar_angle():
+    from autopilot.curves import Ellipse
+
+    curve = Ellipse(CENTRE, 60.0, 25.0, 0.4)
+    node = FormationNode(1, settings(curve=curve), {2: 0.0})
+    for e, n in ((90.0, -10.0), (10.0, 5.0), (40.0, -60.0)):
+        assert node.phase_of(e, n) == pytest.approx(float(curve.phase_rad(e, n)), abs=1e-12)
+    e, n = 90.0, -10.0
+    polar = math.atan2(n - CENTRE[1], e - CENTRE[0])
+    assert abs(_wrap(node.phase_of(e, n) - polar)) > 0.05  # the two differ off the axes
+
+
+def test_a_repeated_join_keeps_the_phase_heard_and_a_stray_leave_is_harmless():
+    node = FormationNode(1, settings(), {2: 0.0})
+    node.receive(Message(5, 1, Kind.JOIN, 1.0, offset_rad=0.3), 1.0)
+    node.receive(Message(5, 1, Kind.THETA, 1.5, 0.7), 1.5)
+    node.receive(Message(5, 1, Kind.JOIN, 2.0, offset_rad=0.3), 2.0)  # its first answer was lost
+    assert node.table[5].theta_rad == 0.7 and node.fresh(2.0) == [5]  # 2 has sent nothing yet
+    assert node.table[5].stamp_s == 1.5
+    node.receive(Message(9, 1, Kind.LEAVE, 3.0), 3.0)  # from an aircraft we never had
+    assert set(node.table) == {2, 5} and node.neighbour_ids == (2, 5)
