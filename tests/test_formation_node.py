@@ -171,7 +171,7 @@ def test_mean_loss_of_a_bursty_channel_is_the_stationary_mix_and_the_radio_loses
 def test_a_bursty_link_starts_in_the_good_state():
     from formation.radio import BurstSettings, Radio, RadioSettings
 
-    never_bad = BurstSettings(p_enter=0.0, p_exit=0.5, loss_bad=1.0)
+    never_bad = BurstSettings(p_enter=0.0, p_exit=0.01, loss_bad=1.0)  # started bad, it would lose ~100
     radio = Radio(RadioSettings(latency_s=0.0, jitter_s=0.0, loss=0.0, burst=never_bad, max_rate_hz=1e6), 0.01, 0)
     for k in range(50):
         radio.send(_theta(1, 2, k), k, 1.0)
