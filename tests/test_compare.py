@@ -15,6 +15,7 @@ from experiments.analysis.metrics import convergence_time
 from experiments.simulation.runner import simulate
 
 from .conftest import CONFIGS
+from .png_checks import assert_png_figure
 
 
 @pytest.fixture(scope="module")
@@ -76,7 +77,12 @@ def test_compare_command_writes_compare_json_overlays_and_report(tmp_path):
     images = [line[line.index("(") + 1:-1] for line in report.splitlines() if line.startswith("![")]
     assert {Path(p).name for p in images} == {"compare_trajectories.png", "compare_phase_errors.png",
                                               "compare_radius.png", "compare_bank.png"}
-    assert all((out / p).stat().st_size > 10_000 for p in images)
+    # each overlay at its figsize (experiments/apps/compare.py) x 110 dpi, with both models' lines on it
+    # (kinematic tab:blue, 6-DOF tab:orange), the area (tab:red) and the circle (black) on the map
+    sizes = {"compare_trajectories.png": (6.6, 6.6)}
+    for p in images:
+        extra = ["tab:red", "k"] if Path(p).name == "compare_trajectories.png" else []
+        assert_png_figure(out / p, sizes.get(Path(p).name, (8.5, 4)), ["tab:blue", "tab:orange"] + extra)
 
 
 def test_compare_rejects_a_bad_roll_lag(tmp_path, capsys):
@@ -111,7 +117,11 @@ def test_compare_rejects_a_bad_roll_lag(tmp_path, capsys):
 #   phase rate, changes around the circle, and the consensus leaves a steady oscillation of 0.05-0.09
 #   rad that straddles 0.05; the 0.05 rad time then measures when that oscillation happens to dip under
 #   the line (56 s against 50-130 s for nearly identical histories), not how fast the formation converges.
-#   Within 25 %, as without wind.
+#   The median ratio 6-DOF / kinematic over the four draws, re-measured on this release: wind_3 1.009 /
+#   1.009 / 0.976 / 1.000 (median 1.005), wind_5 0.668 / 0.919 / 0.893 / 0.892 (median 0.893: the 6-DOF
+#   comes down faster in 5 m/s, a bias, not scatter). Held within 15 % of 1 (was 25 %): the largest
+#   median offset, 0.107, plus three times the scatter of a median of four draws (robust std of one draw
+#   about 0.02, of the median 1.25 x 0.02 / 2 = 0.0125).
 # - The whole history after engage is held to RMS 0.15 rad (no wind: 0.03): at 3 m/s edge 1-2 engages
 #   near 180 degrees, where the wrap makes the first seconds of the transient sensitive, and the 6-DOF
 #   transient comes down 2-3 s earlier (compare_phase_errors.png of `dcfsim compare`); the gap peaks at
@@ -120,7 +130,7 @@ def test_compare_rejects_a_bad_roll_lag(tmp_path, capsys):
 #   bands within 0.03 rad and 0.5 m of the kinematic ones. Here the models must agree: the same
 #   wind triangle, the same GVF, the same consensus.
 WIND_SEEDS = (2017, 1, 2, 3)
-WIND_TOLERANCES = {"conv_tol_rad": 0.1, "conv_rel": 0.25, "gap_rms_rad": 0.15, "steady_gap_max_rad": 0.06,
+WIND_TOLERANCES = {"conv_tol_rad": 0.1, "conv_rel": 0.15, "gap_rms_rad": 0.15, "steady_gap_max_rad": 0.06,
                    "steady_gap_rms_rad": 0.02, "band_rad": 0.03, "radius_band_m": 0.5}
 
 
@@ -173,8 +183,8 @@ def test_6dof_matches_the_kinematic_baseline_in_steady_wind(name):
 # correlation: independent) is no longer a match: the kinematic model
 # flies the steady wind only, and every JSBSim wing draws its own gusts, so aircraft 30-60 m apart feel
 # uncorrelated turbulence although the Dryden length scale at 50 m is ~190 m (a pessimistic case for a
-# formation). What is pinned is bounded degradation, measured here: steady phase-error RMS 0.21-0.22 rad
-# (kinematic 0.024), band 0.45-0.51 rad, radius band 6.2-6.4 m, no area exit. The vertical control splits
+# formation). What is pinned is bounded degradation (figures below, LIGHT_TURBULENCE_MEDIAN_BOUNDS),
+# no area exit. The vertical control splits
 # the gusts differently: the classic loops hold altitude (0.93 m) and let the airspeed go (1.65 m/s), the
 # TECS trades the two (2.17 m, 0.95 m/s). The bounds leave ~30 % over those values; moderate turbulence
 # (band 3.1 rad: the formation is lost) is beyond them.
@@ -185,6 +195,17 @@ GUST_HOLD_BOUNDS = {"classic": (1.2, 2.1), "tecs": (2.8, 1.25)}  # max altitude 
 # 0.78 / 1.61, classic 0.94 / 0.92 / 1.10 and 1.39 / 1.15 / 1.23. One draw (the bounds were set on seed
 # 2017 of the Zagi-based wing) fails either wing at one seed or another; the median of three is held.
 GUST_SEEDS = (2017, 1, 2)
+# The formation's degradation, re-measured on this release over the same three draws x both verticals
+# (6 runs): phase band 0.48 / 0.44 / 0.25 rad (TECS), 0.49 / 0.42 / 0.34 (classic), mean 0.40, std 0.095;
+# radius band 5.34 / 3.67 / 5.67 m and 5.23 / 4.99 / 5.71 m, mean 5.10, std 0.75; steady RMS 0.22 / 0.15 /
+# 0.13 and 0.22 / 0.13 / 0.15 rad, mean 0.164, std 0.036. The per-draw bounds (band 0.6 rad, radius band
+# 8 m, RMS 0.27 rad) sit near mean + 2-4 std of one draw and are kept. The median of three draws scatters
+# less: std about 1.25 std / sqrt(3) (0.069 rad, 0.54 m, 0.026 rad); it is held within mean +-3 of those,
+# on both sides (the gusts must be felt, too). For the phase band the upper side (0.61) adds nothing to
+# the per-draw 0.6: the draws' spread supports no tighter bound there; its lower side is new.
+LIGHT_TURBULENCE_MEDIAN_BOUNDS = {"phase_band_rad": (0.40 - 3 * 0.069, 0.40 + 3 * 0.069),
+                                  "radius_band_m": (5.10 - 3 * 0.54, 5.10 + 3 * 0.54),
+                                  "steady_rms_rad": (0.164 - 3 * 0.026, 0.164 + 3 * 0.026)}
 
 
 @pytest.mark.slow
@@ -192,7 +213,7 @@ GUST_SEEDS = (2017, 1, 2)
 def test_6dof_in_light_turbulence_degrades_boundedly(vertical):
     from experiments.analysis.metrics import summarize
 
-    alts, speeds = [], []
+    alts, speeds, bands, radius_bands, rms = [], [], [], [], []
     for seed in GUST_SEEDS:
         cfg = load_config(CONFIGS / "turbulence_light.yaml", [f"autopilot.vertical={vertical}", "wind.turbulence.source=jsbsim",
                                                               "wind.turbulence.correlation=independent", f"seed={seed}"])
@@ -203,12 +224,19 @@ def test_6dof_in_light_turbulence_degrades_boundedly(vertical):
         steady_rms = float(np.sqrt(np.mean(six.edge_error_rad.values[_steady(six)] ** 2)))
         assert steady_rms < 0.27
         assert mj["phase_error_band_rad"] < 0.6 and mj["radius_error_band_m"] < 8.0
+        bands.append(mj["phase_error_band_rad"])
+        radius_bands.append(mj["radius_error_band_m"])
+        rms.append(steady_rms)
         # the gusts are what differs: the same scenario without them is the steady-wind match above
         assert steady_rms > 4 * float(np.sqrt(np.mean(kin.edge_error_rad.values[_steady(kin)] ** 2)))
         alts.append(sj["max_altitude_error_m"])
         speeds.append(sj["max_airspeed_error_mps"])
     alt_bound, speed_bound = GUST_HOLD_BOUNDS[vertical]
     assert np.median(alts) < alt_bound and np.median(speeds) < speed_bound
+    # the median of the three draws, both sides (LIGHT_TURBULENCE_MEDIAN_BOUNDS: from the measured spread)
+    for name, values in (("phase_band_rad", bands), ("radius_band_m", radius_bands), ("steady_rms_rad", rms)):
+        lo, hi = LIGHT_TURBULENCE_MEDIAN_BOUNDS[name]
+        assert lo < np.median(values) < hi, (name, values)
 
 
 def test_history_gap_is_taken_on_the_circle_not_across_the_wrap():

@@ -7,13 +7,16 @@ import math
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given
+from hypothesis.strategies import floats as st_floats
+from hypothesis.strategies import sampled_from as st_sampled_from
 
 from autopilot.sensors import Gps, GpsSettings
 from experiments.apps.cli import main
 from experiments.simulation.config import parse_config
 from experiments.analysis.outputs import read_dataset
 from experiments.simulation.runner import simulate
-from formation.node import FormationNode, Kind, Message, NodeSettings, OwnSense
+from formation.node import FormationNode, Kind, Message, NodeSettings, OwnSense, quantise
 from formation.radio import BurstSettings, Radio, RadioSettings
 
 from .conftest import CONFIGS, REPO
@@ -133,6 +136,30 @@ def test_theta_goes_on_the_air_in_tenths_of_a_degree():
     assert deg10 == pytest.approx(123.0, abs=1e-9)  # an int16 of tenths: 12.3 degrees
     exact = FormationNode(1, SETTINGS, {2: 0.0}).periodic(0.0, own_at(math.radians(12.34567)))
     assert exact.outbox[0].theta_rad == pytest.approx(math.radians(12.34567), abs=1e-12)
+
+
+@pytest.mark.parametrize("deg, tenths", [(12.36, 124), (12.34, 123), (-12.36, -124), (-12.34, -123),
+                                          (179.97, -1800), (0.06, 1), (-0.06, -1)])
+def test_theta_on_the_air_is_rounded_to_the_nearest_tenth_not_truncated(deg, tenths):
+    # 12.36 deg rounds to 12.4 and truncates (int16 cast) to 12.3; -12.36 rounds to -12.4, truncates to
+    # -12.3; 179.97 rounds to 180.0 (the same angle as -180.0: compared modulo 360 deg), truncates to 179.9
+    st = NodeSettings(**{**SETTINGS.__dict__, "phase_quantum_rad": math.radians(0.1)})
+    out = FormationNode(1, st, {2: 0.0}).periodic(0.0, own_at(math.radians(deg)))
+    on_air = out.outbox[0].theta_rad
+    deg10 = math.degrees(on_air) * 10
+    assert math.remainder(deg10 - tenths, 3600.0) == pytest.approx(0.0, abs=1e-9)
+    assert -math.pi - 1e-12 <= on_air <= math.pi + 1e-12
+
+
+@given(theta=st_floats(-50.0, 50.0), quantum_deg=st_sampled_from([0.1, 0.5, 1.0, 7.0]))
+def test_theta_on_the_air_is_within_half_a_quantum(theta, quantum_deg):
+    """|on_air - theta| <= q / 2 (wrapped) for any phase and quantum, and on_air is a whole number of quanta."""
+    q = math.radians(quantum_deg)
+    on_air = quantise(theta, q)
+    assert abs(math.remainder(on_air - theta, 2 * math.pi)) <= q / 2 * (1 + 1e-9)
+    assert on_air / q == pytest.approx(round(on_air / q), abs=1e-6)
+    assert abs(on_air) <= math.pi + q / 2
+    assert quantise(theta, 0.0) == theta  # 0: exact
 
 
 def test_node_stops_using_its_own_phase_once_its_fix_is_too_old():
@@ -413,7 +440,7 @@ def test_each_aircraft_and_link_draws_its_own_numbers():
     assert np.all(np.isfinite(fixes[0][-1])) and np.std(fixes[0][-100:, 0]) > 0.1
     np.testing.assert_array_equal(fixes[0], fixes[1])
     # the radio: the same messages on 1 -> 2, with other traffic interleaved in one run only
-    delivered = []
+    delivered, links = [], []
     for cfg, others in ((base, False), (more, True)):
         radio = DistributedFormation(cfg, build_gps(cfg)).radio
         got = []
@@ -425,7 +452,17 @@ def test_each_aircraft_and_link_draws_its_own_numbers():
                 radio.send(theta_msg(1, 2, 0.0, k * 0.02), k, 10.0)
             got += [(k, m.stamp_s) for m in radio.deliver(k) if (m.src, m.dst) == (1, 2)]
         delivered.append(got)
-    assert 0 < len(delivered[0]) < 120  # some lost (2 %), some jittered
+        links.append(radio.links[(1, 2)])
+    # 120 messages on 1 -> 2 at 2 % loss, none left in flight (delay 1-2 ticks, the last sent at tick
+    # 2975): every message is delivered or dropped, each delivered once, and the drops are Binomial(120,
+    # 0.02), mean 2.4: more than 12 has probability 1e-6 (scipy.stats.binom.sf(12, 120, 0.02)), the bound.
+    # With this seed the link does lose some (a check that the loss is on; P(none) = 0.98^120 = 9 %).
+    st = links[0]
+    assert st.sent == 120 and st.delivered + st.dropped == 120 and st.dropped_range == st.dropped_rate == 0
+    assert len(delivered[0]) == st.delivered == len(set(delivered[0]))
+    assert 1 <= st.dropped <= 12
+    # each delivered after latency + jitter, 0.02-0.03 s, rounded up to whole 0.02 s ticks: 1 or 2 ticks
+    assert {k - round(stamp / 0.02) for k, stamp in delivered[0]} <= {1, 2}
     assert delivered[0] == delivered[1]
 
 
