@@ -349,7 +349,8 @@ def test_kinematic_wind_is_the_field_at_each_aircraft():
 def test_jsbsim_flies_the_field_with_its_own_turbulence_off(correlation):
     from experiments.simulation.vehicles import SixDofVehicles, build_air
 
-    cfg = load_config(CONFIGS / "turbulence_light.yaml", [f"wind.turbulence.correlation={correlation}"])
+    # model=jsbsim: the tick (cfg.step_s) is the control period the vehicle steps at (the config says kinematic)
+    cfg = load_config(CONFIGS / "turbulence_light.yaml", [f"wind.turbulence.correlation={correlation}", "model=jsbsim"])
     v = SixDofVehicles(cfg)
     air = build_air(cfg)
     assert all(w._get("atmosphere/turb-type") == 0 for w in v.wings)

@@ -286,9 +286,11 @@ def _execute(todo: list[tuple[SweepRun, Path]], workers: int, dask: str | None, 
         finally:
             bar.close()
     except BaseException:
-        # stopped (Ctrl-C, SIGTERM, a write error): no queued run starts, the running ones are killed
-        # (their staged folders are removed by the next run into the place), nobody waits for them
+        # stopped (Ctrl-C, SIGTERM, a write error): no queued run starts, the running ones are killed,
+        # and the folders they were staging are removed now that their processes are gone
         _kill_pool(pool)
+        for folder in {d.parent for _, d in todo}:
+            remove_stale(folder)
         raise
     else:
         pool.shutdown(wait=True)

@@ -166,25 +166,7 @@ class DistributedFormation:
         self.every = cfg.ticks(f.period_s)
         self.center = cfg.trajectory.center_en_m
         R = cfg.trajectory.reference_radius_m
-        curve = cfg.trajectory.curve()
-        settings = NodeSettings(
-            center_en_m=tuple(self.center),
-            radius_m=R,
-            direction=cfg.trajectory.direction_sign,
-            gain_m_per_rad=f.gain_m_per_rad * curve.gain_scale(),
-            max_radius_change_m=f.max_radius_change_m,
-            timeout_s=f.timeout_s,
-            send_requires_fix=f.send_requires_fix,
-            predict_phase=f.predict_phase,
-            phase_rate=f.phase_rate,
-            phase_quantum_rad=math.radians(f.phase_quantum_deg),
-            curve=None if cfg.trajectory.type == "circle" else curve,
-            law=self.law,
-        )
-        neighbours: dict[int, dict[int, float]] = {a: {} for a in self.ids}
-        for (i, j), z in zip(cfg.graph_edges, cfg.desired_phase_rad()):
-            neighbours[i][j] = z  # tail: desired theta_i - theta_j = z*
-            neighbours[j][i] = -z
+        neighbours = self._neighbours(cfg)
         self.paparazzi = self.law.node == "paparazzi"
         self._registrations: dict[int, list[RegTable]] = {}
         if self.paparazzi:  # Paparazzi's dcf module on board, its table set from the ground
@@ -192,6 +174,7 @@ class DistributedFormation:
             for tick, reg in dcf_registrations(cfg, neighbours):
                 self._registrations.setdefault(tick, []).append(reg)
         else:
+            settings = self._node_settings(cfg)
             self.nodes = [FormationNode(a, settings, neighbours[a]) for a in self.ids]
         self.clock = TaskClock(cfg)
         self.airspeed = Airspeed(cfg.sensors.airspeed_noise_mps, [rng_for(cfg.seed, Stream.AIRSPEED, a) for a in self.ids])
@@ -219,6 +202,31 @@ class DistributedFormation:
         self.used = np.zeros(n, dtype=np.int32)
         self._holds: dict[int, tuple[float, float, float]] = {}
         self._events = self._schedule(cfg)
+
+    def _node_settings(self, cfg: Config) -> NodeSettings:
+        f, curve = cfg.formation, cfg.trajectory.curve()
+        return NodeSettings(
+            center_en_m=tuple(self.center),
+            radius_m=cfg.trajectory.reference_radius_m,
+            direction=cfg.trajectory.direction_sign,
+            gain_m_per_rad=f.gain_m_per_rad * curve.gain_scale(),
+            max_radius_change_m=f.max_radius_change_m,
+            timeout_s=f.timeout_s,
+            send_requires_fix=f.send_requires_fix,
+            predict_phase=f.predict_phase,
+            phase_rate=f.phase_rate,
+            phase_quantum_rad=math.radians(f.phase_quantum_deg),
+            curve=None if cfg.trajectory.type == "circle" else curve,
+            law=self.law,
+        )
+
+    def _neighbours(self, cfg: Config) -> dict[int, dict[int, float]]:
+        """Each aircraft's configured neighbours with the desired theta_i - theta_j, edge by edge."""
+        neighbours: dict[int, dict[int, float]] = {a: {} for a in self.ids}
+        for (i, j), z in zip(cfg.graph_edges, cfg.desired_phase_rad()):
+            neighbours[i][j] = z  # tail: desired theta_i - theta_j = z*
+            neighbours[j][i] = -z
+        return neighbours
 
     def _schedule(self, cfg: Config) -> dict[int, list]:
         """Fault start/end events by tick."""

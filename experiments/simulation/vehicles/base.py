@@ -69,6 +69,12 @@ def register_vehicle(cls: type[Vehicles]) -> type[Vehicles]:
     return cls
 
 
+def check_kind(cls, cfg) -> None:
+    """A vehicle kind flies the configs of its own model only: the run loop's tick (cfg.step_s) is the kind's."""
+    if cfg.model != cls.kind:
+        raise ValueError(f"{cls.__name__} flies model {cls.kind!r}, the config says {cfg.model!r} (set model: {cls.kind})")
+
+
 def build_vehicles(cfg) -> Vehicles:
     return VEHICLES[cfg.model](cfg)
 

@@ -13,7 +13,7 @@ from typing import ClassVar
 import numpy as np
 
 from experiments.runfile import WIND_VARS, Termination
-from experiments.simulation.vehicles.base import build_air, register_vehicle
+from experiments.simulation.vehicles.base import build_air, check_kind, register_vehicle
 from fdm.kinematic import KinematicFleet, KinematicParams
 from fdm.records import FleetState
 
@@ -35,6 +35,7 @@ class KinematicVehicles:
     memory_per_aircraft_bytes: ClassVar[float] = 0.0
 
     def __init__(self, cfg) -> None:
+        check_kind(type(self), cfg)
         wind = cfg.wind.en_mps
         ac = cfg.aircraft
         self.fleet = KinematicFleet(

@@ -20,7 +20,7 @@ from autopilot.loops import TECS, Autopilot
 from autopilot.sensors import AttitudeSensors
 from experiments.runfile import WIND_VARS, Status, Termination
 from experiments.simulation.streams import Stream, rng_for, seed_sequence
-from experiments.simulation.vehicles.base import build_air, register_vehicle
+from experiments.simulation.vehicles.base import build_air, check_kind, register_vehicle
 from experiments.simulation.vehicles.design_cache import trimmed_design
 from fdm.records import FleetState, WingLog, WingSense
 
@@ -64,6 +64,7 @@ class SixDofVehicles:
         from fdm.jsbsim_wing import GeodeticOrigin, JSBSimWing, Turbulence, WingParams
         from fdm.trim import wing_init
 
+        check_kind(type(self), cfg)
         j = cfg.jsbsim
         self.cfg = cfg
         self.n = len(cfg.aircraft)
