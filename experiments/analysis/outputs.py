@@ -64,7 +64,8 @@ def _tag() -> str:
     return f"{_HOST}-{os.getpid()}"
 
 
-def _alive(pid: int) -> bool:
+def process_alive(pid: int) -> bool:
+    """Whether a process of this id runs on this host (one we may not signal counts as running)."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
@@ -85,7 +86,7 @@ def remove_stale(folder) -> list[Path]:
         return removed
     for entry in entries:
         m = _STALE.match(entry.name)
-        if m is None or m["host"] != _HOST or _alive(int(m["pid"])):
+        if m is None or m["host"] != _HOST or process_alive(int(m["pid"])):
             continue
         path = Path(entry.path)
         if m["kind"] == "old":

@@ -38,7 +38,8 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from experiments.simulation.config import ConfigError, apply_override, config_to_yaml, parse_config
-from experiments.analysis.outputs import OutputError, output_error, read_dataset, remove_stale, write_json, write_text
+from experiments.analysis.outputs import (OutputError, output_error, process_alive, read_dataset, remove_stale, write_json,
+                                          write_text)
 
 ROW_FILE = "row.json"
 ROW_VERSION = 3  # bump when study_metrics changes: saved runs then get their rows recomputed, not rerun
@@ -331,22 +332,10 @@ def _worker_init(parent_pid: int) -> None:
     def watch() -> None:
         while True:
             time.sleep(1.0)
-            if os.getppid() != ppid or not _alive(parent_pid):
+            if os.getppid() != ppid or not process_alive(parent_pid):
                 os._exit(1)
 
     threading.Thread(target=watch, name="parent-watchdog", daemon=True).start()
-
-
-def _alive(pid: int) -> bool:
-    import os
-
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
 
 
 def _bar(total: int, progress: bool):
