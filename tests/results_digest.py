@@ -33,11 +33,11 @@ def _array_digest(values: np.ndarray) -> str:
 
 
 def run_digest(config: Path, model: str, duration_s: float | None = None) -> dict:
-    from experiments.simulation import load_run_config, simulate
+    from experiments.simulation import load_config, simulate
     from experiments.analysis.metrics import summarize
 
     overrides = [f"model={model}"] + ([] if duration_s is None else [f"duration_s={duration_s}"])
-    cfg = load_run_config(config, overrides)
+    cfg = load_config(config, overrides)
     ds = simulate(cfg).dataset
     out = {name: _array_digest(ds[name].values) for name in sorted({*ds.data_vars, *ds.coords})}
     summary = summarize(ds, cfg.formation.max_radius_change_m, cfg.formation.gain_m_per_rad)

@@ -7,6 +7,5 @@ what is in it). Nothing here reads a saved run or draws a plot: that is ``experi
 from experiments.simulation.config import Config, ConfigError, load_config, parse_config
 from experiments.simulation.runner import RunResult, simulate
 
-load_run_config = load_config
 
-__all__ = ["Config", "ConfigError", "load_config", "load_run_config", "parse_config", "RunResult", "simulate"]
+__all__ = ["Config", "ConfigError", "load_config", "parse_config", "RunResult", "simulate"]
