@@ -422,17 +422,8 @@ def test_dcfsim_run_live_streams_the_whole_run_and_changes_no_result(tmp_path):
     cfg.write_text(text.replace("engage_s: 20.0", "engage_s: 5.0"))
     port, lst, got = _free_port(socket.SOCK_STREAM), _Listener(), []
 
-    def read():  # connect as soon as the run's server listens, then read to the end
-        for _ in range(3000):
-            try:
-                c = TacviewClient("127.0.0.1", port)
-                break
-            except OSError:
-                time.sleep(0.01)
-        got.append(c)
-        c.read(timeout_s=60)
-
-    th = threading.Thread(target=read, daemon=True)
+    # connect as soon as the run's server listens, then read to the end
+    th = threading.Thread(target=lambda: got.append(_connect_and_read(port)), daemon=True)
     th.start()
     t0 = time.perf_counter()
     assert main(["run", str(cfg), "--out", str(tmp_path / "live"), "--quiet", "--no-plots", "--live", f"tacview:{port}",
