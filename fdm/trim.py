@@ -31,7 +31,7 @@ from fdm.jsbsim_wing import JSBSimWing, WingInit, pitch_for_flight_path
 # Residual scaling: accelerations in m/s^2; angular ones times a 0.3 m arm (about one chord)
 # so a pitch acceleration counts like the linear acceleration it causes at the elevons.
 ARM_M = 0.3
-_ALPHA_MAX_RAD = math.radians(13.0)  # CLmax of the model's lift table (aircraft/README.md)
+_ALPHA_MAX_RAD = math.radians(13.0)  # below CLmax of the model's lift table (13.8 deg at 11 m/s, aircraft/README.md)
 SETTLE_STEPS = 90  # 0.75 s frozen: about 9 propeller time constants
 
 
