@@ -125,3 +125,77 @@ def control_matrix(wing: JSBSimWing, trim: TrimPoint) -> np.ndarray:
         b[:, j] = (plus - minus) / (2 * _CONTROL_STEPS[j])
     wing.set_controls(*u0)
     return b
+
+
+# --- non-dimensional derivatives, read back from the flown model ------------------------------------
+
+_DERIV_STEP_RAD = math.radians(0.5)  # alpha, beta
+_RATE_STEP = 0.01  # non-dimensional p b/2V, q c/2V, r b/2V
+_CONTROL_STEP = 0.02  # normalised elevator, aileron (0.5 deg of elevon)
+
+
+def _coefficients(wing: JSBSimWing, va: float, alpha: float, beta: float, theta: float,
+                  p: float = 0.0, q: float = 0.0, r: float = 0.0) -> np.ndarray:
+    """(CL, CY, Cl, Cm, Cn) of the flown model at a frozen flight condition, controls as set.
+
+    Lift from JSBSim's wind-axis aerodynamic force; side force from the body-axis acceleration (wings
+    level, no rates: m vdot is the aerodynamic side force, the thrust acting along x); moments from the
+    angular accelerations and the inertia (I omega_dot: omega x I omega and the rotor's gyroscopic moment
+    are second order or act on another axis at a single rate, and vanish in the central differences).
+    """
+    wing.set_flight_condition(va, alpha, beta, 0.0, theta, p, q, r, settle_steps=SETTLE_STEPS)
+    m = wing.mass_properties()
+    qs = 0.5 * wing.air_density() * va * va * m["wing_area_m2"]
+    a = wing.accelerations()
+    inertia = np.array([[m["ixx"], 0.0, -m["ixz"]], [0.0, m["iyy"], 0.0], [-m["ixz"], 0.0, m["izz"]]])
+    mom = inertia @ np.array([a.pdot, a.qdot, a.rdot])
+    lift = wing.aero_drag_lift_n()[1]
+    return np.array([lift / qs, m["mass_kg"] * a.vdot / qs, mom[0] / (qs * m["span_m"]),
+                     mom[1] / (qs * m["chord_m"]), mom[2] / (qs * m["span_m"])])
+
+
+def stability_derivatives(wing: JSBSimWing, trim: TrimPoint) -> dict:
+    """Stability and control derivatives (per rad, body axes) of the flown model at a wings-level trim.
+
+    Central differences of the coefficients JSBSim flies (``_coefficients``) about the trim: alpha and
+    beta at the trimmed airspeed, the non-dimensional rates (p b/2V, q c/2V, r b/2V), and the elevon
+    deflections as the aerodynamics define them (de > 0 trailing edge down, da > 0 right elevon up,
+    rolling right), each elevon settled by its servo. Also CLmax and its alpha with the elevons neutral
+    (0.25 deg steps at the trimmed airspeed).
+    """
+    va, al, th = trim.airspeed_mps, trim.alpha_rad, trim.pitch_rad
+    m = wing.mass_properties()
+    b2v, c2v = m["span_m"] / (2 * va), m["chord_m"] / (2 * va)
+    u0 = (trim.elevator, trim.aileron, trim.throttle)
+
+    def diff(plus: dict, minus: dict, step: float) -> np.ndarray:
+        return (_coefficients(wing, va, theta=th, **plus) - _coefficients(wing, va, theta=th, **minus)) / (2 * step)
+
+    wing.set_controls(*u0)
+    base = dict(alpha=al, beta=0.0)
+    d_a = diff({**base, "alpha": al + _DERIV_STEP_RAD}, {**base, "alpha": al - _DERIV_STEP_RAD}, _DERIV_STEP_RAD)
+    d_b = diff({**base, "beta": _DERIV_STEP_RAD}, {**base, "beta": -_DERIV_STEP_RAD}, _DERIV_STEP_RAD)
+    d_p = diff({**base, "p": _RATE_STEP / b2v}, {**base, "p": -_RATE_STEP / b2v}, _RATE_STEP)
+    d_q = diff({**base, "q": _RATE_STEP / c2v}, {**base, "q": -_RATE_STEP / c2v}, _RATE_STEP)
+    d_r = diff({**base, "r": _RATE_STEP / b2v}, {**base, "r": -_RATE_STEP / b2v}, _RATE_STEP)
+    lim = wing.elevon_max_rad
+    ctrl = []
+    for de, da in ((1, 0), (0, 1)):  # elevator > 0 is trailing edge up (de < 0); aileron > 0 is da > 0
+        out = []
+        for s in (1, -1):
+            wing.set_controls(u0[0] + s * de * _CONTROL_STEP, u0[1] + s * da * _CONTROL_STEP, u0[2])
+            out.append(_coefficients(wing, va, al, 0.0, th))
+        ctrl.append((out[0] - out[1]) / (2 * _CONTROL_STEP * lim) * (-1 if de else 1))
+    d_de, d_da = ctrl
+    wing.set_controls(0.0, 0.0, u0[2])
+    alphas = np.radians(np.arange(6.0, 24.01, 0.25))
+    cl = np.array([_coefficients(wing, va, a, 0.0, th)[0] for a in alphas])
+    wing.set_controls(*u0)
+    j = int(np.argmax(cl))
+    return {"airspeed_mps": va, "alpha_deg": math.degrees(al),
+            "CL_alpha": float(d_a[0]), "CL_de": float(d_de[0]), "CLmax": float(cl[j]),
+            "alpha_stall_deg": float(math.degrees(alphas[j])),
+            "Cm_alpha": float(d_a[3]), "Cm_de": float(d_de[3]), "Cm_q": float(d_q[3]),
+            "CY_beta": float(d_b[1]), "Cl_beta": float(d_b[2]), "Cl_p": float(d_p[2]), "Cl_r": float(d_r[2]),
+            "Cl_da": float(d_da[2]), "Cn_beta": float(d_b[4]), "Cn_p": float(d_p[4]), "Cn_r": float(d_r[4]),
+            "Cn_da": float(d_da[4])}

@@ -24,7 +24,7 @@ from experiments.analysis.outputs import save_figure, write_json
 from fdm.battery import Battery, endurance_s, esc_efficiency, pack
 from fdm.earth import G0_MPS2
 from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR, DEFAULT_MODEL, JSBSimWing, WingInit, WingParams
-from fdm.linmodel import modes, state_matrix
+from fdm.linmodel import modes, stability_derivatives, state_matrix
 from fdm.trim import (ARM_M, TrimPoint, evaluate, max_climb, max_level_speed, min_level_speed, trim_level,
                       trim_turn, wing_init)
 
@@ -33,6 +33,17 @@ CRUISE_MPS = 11.0
 TURN_BANK_DEG = 22.3  # IMAV 2017 circle: 11 m/s on R = 30 m
 TRIM_SOC = 0.5  # pack state for the trim figures: mid-flight voltage
 SWEEP_MPS = tuple(np.arange(8.0, 18.01, 1.0))
+
+# The mission profile of endurance_mission_min (issue 18): the IMAV 2017 parade as flown, not a cruise.
+MISSION = {
+    "name": "imav_parade",
+    "climb_m": 50.0,  # to the parade height at full throttle (the pack's current limit), best climb speed
+    "circle_airspeeds_mps": (11.0, 13.0, 15.0),  # equal time at each: the formation's 11-15 m/s
+    "circle_bank_calm_deg": TURN_BANK_DEG,  # R = V^2 / (g tan 22.3 deg): 30 m at 11 m/s, as imav2017
+    "wind_mps": 5.0,
+    "reserve": 0.20,  # of the energy drawn, kept for the landing
+}
+_MISSION_BANKS_DEG = (0.0, 10.0, 20.0, 30.0, 40.0, 50.0)
 
 
 def propeller_tables(aircraft_dir: Path, model: str) -> dict:
@@ -137,6 +148,59 @@ def discharge_curve(params, power_w: float, dt_s: float = 10.0) -> tuple[np.ndar
     return np.array(t), np.array(v)
 
 
+def circle_banks(airspeed_mps: float, radius_m: float, wind_mps: float, n: int = 720) -> tuple[np.ndarray, np.ndarray]:
+    """Bank angle round a ground circle flown at constant airspeed in a steady wind, and the time weights.
+
+    Parametrised by the track angle chi (uniform), with the wind blowing towards chi = 0: the groundspeed
+    along the track is w cos chi + sqrt(V^2 - w^2 sin^2 chi), the heading that of the air velocity
+    (ground velocity minus wind), the time per step R dchi / Vg, and a coordinated bank
+    tan(phi) = V psi_dot / g.
+    """
+    chi = np.arange(n) * 2 * math.pi / n
+    vg = wind_mps * np.cos(chi) + np.sqrt(airspeed_mps ** 2 - (wind_mps * np.sin(chi)) ** 2)
+    psi = np.unwrap(np.arctan2(vg * np.sin(chi), vg * np.cos(chi) - wind_mps))
+    dchi = 2 * math.pi / n
+    dpsi = (np.roll(psi, -1) - np.roll(psi, 1) + 2 * math.pi * (np.arange(n) == 0) + 2 * math.pi * (np.arange(n) == n - 1)) / (2 * dchi)
+    psi_dot = dpsi * vg / radius_m
+    return np.arctan(airspeed_mps * psi_dot / G0_MPS2), radius_m * dchi / vg
+
+
+def mission_endurance(wing: JSBSimWing, climb: TrimPoint, mission: dict = MISSION) -> dict:
+    """Endurance (min) of a mission profile on this wing and its pack, from full charge.
+
+    The climb at ``climb``'s power (a full-throttle trim) for climb_m / its climb rate; then circles: at
+    each airspeed, the power of a trimmed steady turn at the bank the wind asks at each point of the
+    circle (``circle_banks``; turn trims every 10 deg of bank, interpolated), time-averaged round the
+    circle and over the airspeeds; the pack (``fdm.battery.Battery``) is flown to its cut-off and the
+    reserve fraction of the energy drawn is given back at the circling power.
+    """
+    powers, detail = [], []
+    for v in mission["circle_airspeeds_mps"]:
+        radius = v ** 2 / (G0_MPS2 * math.tan(math.radians(mission["circle_bank_calm_deg"])))
+        bank, dt = circle_banks(v, radius, mission["wind_mps"])
+        need = float(np.max(np.abs(bank)))
+        grid = [b for b in _MISSION_BANKS_DEG if b < math.degrees(need) + 10.0]
+        pw = [trim_level(wing, v).power_w if b == 0 else trim_turn(wing, v, math.radians(b)).power_w for b in grid]
+        p = float(np.sum(np.interp(np.degrees(np.abs(bank)), grid, pw) * dt) / np.sum(dt))
+        powers.append(p)
+        detail.append({"airspeed_mps": v, "radius_m": radius, "max_bank_deg": math.degrees(need),
+                       "min_bank_deg": float(np.degrees(np.min(np.abs(bank)))), "mean_power_w": p})
+    p_circle = float(np.mean(powers))
+    t_climb = mission["climb_m"] / climb.climb_rate_mps
+    b = Battery(wing.battery.params)
+    t, dt = 0.0, 1.0
+    while not b.cut_off and t < t_climb:
+        b.step(b.current_for_power(climb.power_w), dt)
+        t += dt
+    while not b.cut_off and t < 6 * 3600.0:
+        b.step(b.current_for_power(p_circle), dt)
+        t += dt
+    energy = climb.power_w * t_climb + p_circle * (t - t_climb)
+    t_mission = t - mission["reserve"] * energy / p_circle
+    return {"endurance_min": t_mission / 60.0, "to_cut_off_min": t / 60.0, "climb_s": t_climb,
+            "climb_power_w": climb.power_w, "circle_power_w": p_circle, "circles": detail}
+
+
 def static_margin(wing: JSBSimWing, trim: TrimPoint, d_alpha_rad: float = math.radians(0.5)) -> float:
     """Static margin (fraction of the MAC) of the flown model: -Cm_alpha / CL_alpha at the trim.
 
@@ -202,12 +266,15 @@ def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None)
     cruise = trim_level(w, CRUISE_MPS)
     a_mat = state_matrix(w, cruise)
     mode_list = modes(a_mat)
+    derivatives = stability_derivatives(w, cruise)
+    mission_1p = mission_endurance(w, climb)
 
     w2 = _new_wing(model, "3S2P", aircraft_dir)
     cruise_2p = trim_level(w2, CRUISE_MPS)
     mass_2p = w2.mass_properties()["mass_kg"]
     e1 = endurance_s(w.battery.params, cruise.power_w) / 60.0
     e2 = endurance_s(w2.battery.params, cruise_2p.power_w) / 60.0
+    mission_2p = mission_endurance(w2, max_climb(w2, 9.0, 15.0))
 
     bank = math.radians(TURN_BANK_DEG)
     turn_cw = fly_turn(model, aircraft_dir, bank)
@@ -225,6 +292,12 @@ def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None)
             "static_margin": "fraction of the mean aerodynamic chord, -Cm_alpha/CL_alpha measured on the JSBSim wing at the 11 m/s trim",
             "stall_limit": "'lift': trimmed CLmax (least level speed over alpha); 'elevator': full-up elevon first",
             "turn_radius_m": "flown in JSBSim, clockwise (right bank, Paparazzi s=+1), 1 revolution, circle fit",
+            "derivatives": "per rad, body axes, at the 11 m/s level trim, read back from the flown JSBSim model "
+                           "(central differences, fdm.linmodel.stability_derivatives); rates non-dimensional "
+                           "(p b/2V, q c/2V, r b/2V); de > 0 trailing edge down, da > 0 rolls right; CLmax and "
+                           "alpha_stall_deg with the elevons neutral",
+            "endurance_mission_min": "the mission profile 'mission' from full charge to cut-off, less the reserve "
+                                     "(fraction of the energy drawn) at the circling power",
         },
         "conditions": {
             "origin_alt_m": p.origin.alt_m, "height_m": 100.0, "air_density_kg_m3": rho,
@@ -257,6 +330,11 @@ def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None)
         "endurance_min_3s1p": e1,
         "endurance_min_3s2p": e2,
         "endurance_ratio_3s2p_3s1p": e2 / e1,
+        "mission": {**MISSION, "circle_airspeeds_mps": list(MISSION["circle_airspeeds_mps"])},
+        "endurance_mission_min": {"3S1P": mission_1p["endurance_min"], "3S2P": mission_2p["endurance_min"]},
+        "mission_3s1p": mission_1p,
+        "mission_3s2p": mission_2p,
+        "derivatives": derivatives,
         "static_thrust_n": st["thrust_n"],
         "static": st,
         "modes": [{"name": m.name, "real": m.real, "imag": m.imag,
@@ -410,6 +488,11 @@ def summary(r: dict) -> str:
                  f"formula {r['turn_radius_formula_m']:.2f} m")
     lines.append(f"  endurance {r['endurance_min_3s1p']:.1f} min (3S1P), {r['endurance_min_3s2p']:.1f} min (3S2P); "
                  f"static thrust {r['static_thrust_n']:.2f} N")
+    em = r["endurance_mission_min"]
+    lines.append(f"  mission {r['mission']['name']}: {em['3S1P']:.1f} min (3S1P), {em['3S2P']:.1f} min (3S2P); "
+                 f"circling {r['mission_3s1p']['circle_power_w']:.1f} W, climb {r['mission_3s1p']['climb_s']:.0f} s")
+    lines.append("  derivatives at 11 m/s (per rad): " + ", ".join(
+        f"{k} {v:.4g}" for k, v in r["derivatives"].items() if k not in ("airspeed_mps", "alpha_deg")))
     for m in r["modes"]:
         lines.append(f"  mode {m['name']:12s} {m['real']:8.3f} {m['imag']:+8.3f}j 1/s")
     return "\n".join(lines)
