@@ -95,6 +95,12 @@ def test_key_follows_settings_and_aircraft_files(tmp_path):
         k2 = design_cache.design_key("wing15", "3S1P", 11.0, ORIGIN, aircraft_dir=copy)
         assert k2 != key
         key = k2
+    # a model that loads a system file from another folder (wing15_zagi and the family members share
+    # wing15/Systems/power.xml) follows that file too
+    zagi = design_cache.design_key("wing15_zagi", "3S1P", 11.0, ORIGIN, aircraft_dir=copy)
+    power = copy / "wing15" / "Systems" / "power.xml"
+    power.write_bytes(power.read_bytes() + b" ")
+    assert design_cache.design_key("wing15_zagi", "3S1P", 11.0, ORIGIN, aircraft_dir=copy) != zagi
 
 
 def test_cache_dir_is_never_the_repository(monkeypatch, tmp_path):

@@ -186,3 +186,56 @@ def test_sweep_plots_show_failed_runs_apart():
     assert len(crosses) == 1 and crosses[0].get_color() == "tab:red"
     mean = [ln for ln in ax.lines if ln.get_linestyle() == "-"][0]
     assert list(mean.get_ydata()) == [30.5]
+
+
+def test_scenarios_are_an_axis_slower_than_every_parameter(tmp_path):
+    # named scenarios (a base and its own settings) expand before the parameters, the settings reach
+    # the resolved config before the parameters, and "scenario" is the first key of the table
+    path = tmp_path / "sweep.yaml"
+    path.write_text(yaml.safe_dump({
+        "scenarios": {"calm": {"base": str(CONFIGS / "imav2017.yaml")},
+                      "classic": {"base": str(CONFIGS / "imav2017.yaml"), "set": {"autopilot.vertical": "classic"}},
+                      "track": {"base": str(CONFIGS / "imav2017_racetrack.yaml"), "set": {"seed": 9}}},
+        "parameters": {"wind.speed_mps": [0.0, 2.0]}}, sort_keys=False))
+    sw = load_sweep(path)
+    assert sw.keys == ["scenario", "wind.speed_mps"]
+    assert [(r.parameters["scenario"], r.parameters["wind.speed_mps"]) for r in sw.runs] == [
+        ("calm", 0.0), ("calm", 2.0), ("classic", 0.0), ("classic", 2.0), ("track", 0.0), ("track", 2.0)]
+    cfgs = [yaml.safe_load(r.config_yaml) for r in sw.runs]
+    assert [c["autopilot"]["vertical"] for c in cfgs[:4]] == ["tecs", "tecs", "classic", "classic"]
+    assert {c["name"] for c in cfgs[4:]} == {"imav2017_racetrack"} and {c["seed"] for c in cfgs[4:]} == {9}
+    assert [r.index for r in sw.runs] == list(range(6)) and len({r.config_hash for r in sw.runs}) == 6
+
+
+@pytest.mark.parametrize("doc, field", [
+    ({"parameters": {"seed": [1]}}, "base: give either base or scenarios"),
+    ({"base": str(CONFIGS / "imav2017.yaml"), "scenarios": {"a": {"base": str(CONFIGS / "imav2017.yaml")}},
+      "parameters": {"seed": [1]}}, "base: give either base or scenarios"),
+    ({"scenarios": {"a": {"base": "nowhere.yaml"}}, "parameters": {"seed": [1]}}, "scenarios.a.base: cannot read"),
+    ({"scenarios": {"a": {"base": str(CONFIGS / "imav2017.yaml"), "set": {"wind.sped": 1}}},
+      "parameters": {"seed": [1]}}, "wind.sped: unknown key"),
+])
+def test_bad_scenarios_exit_2_with_one_line_naming_the_field(tmp_path, capsys, doc, field):
+    path = tmp_path / "sweep.yaml"
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and field in err and "Traceback" not in err
+
+
+def test_shipped_wing_family_study_is_5_scenarios_by_9_members_by_3_seeds():
+    sw = load_sweep(REPO / "experiments" / "sweeps" / "wing_family_study.yaml")
+    combos = {(r.parameters["scenario"], r.parameters["jsbsim.aircraft"], r.parameters["seed"]) for r in sw.runs}
+    assert len(sw.runs) == len(combos) == 5 * 9 * 3
+    cfgs = [yaml.safe_load(r.config_yaml) for r in sw.runs]
+    assert all(c["model"] == "jsbsim" for c in cfgs)
+    assert {c["jsbsim"]["aircraft"] for c in cfgs} == {f"wing15{s}" for s in (
+        "", "_wl08", "_wl20", "_elsmall", "_ellarge", "_light", "_heavy", "_sm05", "_sm10")}
+    by = {}
+    for r, c in zip(sw.runs, cfgs):
+        by.setdefault(r.parameters["scenario"], set()).add(
+            (c["name"], c["autopilot"]["vertical"], c["autopilot"]["yaw_damper_fraction"]))
+    assert by == {"imav2017_tecs": {("imav2017", "tecs", 0.0)}, "imav2017_classic": {("imav2017", "classic", 0.0)},
+                  "racetrack_damper": {("imav2017_racetrack", "tecs", 0.5)},
+                  "racetrack_no_damper": {("imav2017_racetrack", "tecs", 0.0)},
+                  "turbulence_light": {("turbulence_light", "tecs", 0.0)}}

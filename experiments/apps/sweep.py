@@ -65,9 +65,17 @@ class _Range(BaseModel):
         return self
 
 
-class SweepFile(BaseModel):
+class _Scenario(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
     base: str = Field(min_length=1)  # path to a config, relative to the sweep file
+    set: dict[str, object] = Field(default_factory=dict)  # keys applied like --set before the parameters
+
+
+class SweepFile(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    base: str | None = Field(default=None, min_length=1)  # path to a config, relative to the sweep file
+    # or named scenarios, each a base and its own settings: an axis ("scenario") slower than every parameter
+    scenarios: dict[str, _Scenario] | None = Field(default=None, min_length=1)
     mode: Literal["grid", "random"] = "grid"
     n: Annotated[int, Field(gt=0)] | None = None  # random: number of runs
     seed: Annotated[int, Field(ge=0)] = 0  # random: seed of the draws
@@ -75,6 +83,10 @@ class SweepFile(BaseModel):
 
     @model_validator(mode="after")
     def _shape(self):
+        if (self.base is None) == (self.scenarios is None):
+            raise ValueError("base: give either base or scenarios (one of them)")
+        if self.scenarios is not None and "scenario" in self.parameters:
+            raise ValueError("parameters.scenario: the name of the scenarios axis, not a config key")
         if self.mode == "random" and self.n is None:
             raise ValueError("n: required when mode is random")
         for key, values in self.parameters.items():
@@ -105,7 +117,7 @@ class Sweep:
 
     @property
     def keys(self) -> list[str]:
-        return list(self.spec.parameters)
+        return (["scenario"] if self.spec.scenarios is not None else []) + list(self.spec.parameters)
 
 
 def config_hash(config_yaml: str) -> str:
@@ -156,28 +168,36 @@ def load_sweep(path) -> Sweep:
         spec = SweepFile.model_validate(data)
     except ValidationError as err:
         raise SweepError(_sweep_error(path, err)) from None
-    base_path = (path.parent / spec.base).resolve()
-    try:
-        base = yaml.safe_load(base_path.read_text())
-    except OSError as err:
-        raise SweepError(f"{path}: base: cannot read {spec.base} ({err.strerror})") from None
-    except yaml.YAMLError:
-        raise SweepError(f"{path}: base: {spec.base} is not valid YAML") from None
-    if not isinstance(base, dict):
-        raise SweepError(f"{path}: base: {spec.base} is not a config mapping")
-    sweep = Sweep(path, spec)
-    for index, assignment in enumerate(_assignments(spec)):
-        data = copy.deepcopy(base)
+    scenarios = ({None: _Scenario(base=spec.base)} if spec.scenarios is None else spec.scenarios)
+    bases = {}
+    for name, sc in scenarios.items():
+        where = "base" if name is None else f"scenarios.{name}.base"
         try:
-            for key, value in assignment.items():
-                # JSON is valid YAML: the value reaches the config exactly as the sweep file wrote it
-                apply_override(data, f"{key}={json.dumps(value)}")
-            cfg = parse_config(data)
-        except ConfigError as err:
-            shown = ", ".join(f"{k}={v}" for k, v in assignment.items())
-            raise SweepError(f"{path}: parameters ({shown}): {str(err).removeprefix('--set ')}") from None
-        text = config_to_yaml(cfg)
-        sweep.runs.append(SweepRun(index, assignment, text, config_hash(text)))
+            base = yaml.safe_load((path.parent / sc.base).resolve().read_text())
+        except OSError as err:
+            raise SweepError(f"{path}: {where}: cannot read {sc.base} ({err.strerror})") from None
+        except yaml.YAMLError:
+            raise SweepError(f"{path}: {where}: {sc.base} is not valid YAML") from None
+        if not isinstance(base, dict):
+            raise SweepError(f"{path}: {where}: {sc.base} is not a config mapping")
+        bases[name] = base
+    sweep = Sweep(path, spec)
+    index = 0
+    for name, sc in scenarios.items():
+        for assignment in _assignments(spec):
+            data = copy.deepcopy(bases[name])
+            shown_set = {} if name is None else {"scenario": name}
+            try:
+                for key, value in list(sc.set.items()) + list(assignment.items()):
+                    # JSON is valid YAML: the value reaches the config exactly as the sweep file wrote it
+                    apply_override(data, f"{key}={json.dumps(value)}")
+                cfg = parse_config(data)
+            except ConfigError as err:
+                shown = ", ".join(f"{k}={v}" for k, v in {**shown_set, **assignment}.items())
+                raise SweepError(f"{path}: parameters ({shown}): {str(err).removeprefix('--set ')}") from None
+            text = config_to_yaml(cfg)
+            sweep.runs.append(SweepRun(index, {**shown_set, **assignment}, text, config_hash(text)))
+            index += 1
     return sweep
 
 

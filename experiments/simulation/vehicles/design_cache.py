@@ -69,7 +69,25 @@ def _aircraft_files(aircraft_dir: Path, model: str) -> list[Path]:
     files = [p for sub in (model, "engine") for p in sorted((aircraft_dir / sub).rglob("*")) if p.is_file()]
     if not (aircraft_dir / model / f"{model}.xml").is_file():
         raise FileNotFoundError(f"no JSBSim model {model!r} under {aircraft_dir}")
-    return files
+    return files + _shared_systems(aircraft_dir, model, files)
+
+
+def _shared_systems(aircraft_dir: Path, model: str, own: list[Path]) -> list[Path]:
+    """System files the model loads from outside its folder (a family member's ``../wing15/Systems/power``)."""
+    import xml.etree.ElementTree as ET
+
+    folder = aircraft_dir / model
+    out = []
+    for el in ET.parse(folder / f"{model}.xml").getroot().iter("system"):
+        name = el.get("file")
+        if not name:
+            continue
+        for cand in (folder / f"{name}.xml", folder / "Systems" / f"{name}.xml"):
+            if cand.is_file():
+                if cand.resolve() not in {p.resolve() for p in own}:
+                    out.append(cand.resolve())
+                break
+    return out
 
 
 def design_key(model: str, pack: str, airspeed_mps: float, origin: tuple[float, float, float],
@@ -91,7 +109,7 @@ def design_key(model: str, pack: str, airspeed_mps: float, origin: tuple[float, 
                                ("code", _REPO, _source_files())):
         for p in files:
             try:
-                name = p.relative_to(root).as_posix()
+                name = p.resolve().relative_to(Path(root).resolve()).as_posix()
             except ValueError:
                 name = p.name
             h.update(f"\0{label}:{name}\0".encode())
