@@ -188,62 +188,65 @@ FAMILY = (
 MEMBERS = {g.name: g for g in FAMILY}
 
 
+WINGLET_JOINT_EDGE_M = 0.01  # the wing's last strip before the winglet: where the joint's twist axis turns
+
+
 def _wing_sections(g: Geometry, flap_twist_deg: float, x0: float, side: int) -> list:
+    """The wing's sections out to the winglet joint, the joint itself untwisted.
+
+    AeroSandbox twists a section about its local spanwise axis, which at a section between two panels
+    is the bisector of their directions: at the wing-winglet joint a 45 degree mitre. Twisted there, the
+    tip's 3 deg of washout acted as 3 / sqrt(2) = 2.1 deg of pitch and toed the winglet by as much (issue
+    18). The washout and the elevon's twist now end 1 cm inboard of the joint (a section whose axis is the
+    wing's own) and the joint section has no twist: the wing carries its washout to 0.74 m, the winglet
+    has no toe, and the circulation stays continuous round the corner (the winglet as a surface of its
+    own shed the wing's tip vortex along its root and turned Cn_beta of the 0.20 m winglet negative from
+    8 deg).
+    """
     out = []
-    for y, flap in ((0.0, 0.0), (g.elevon_y0_m - ELEVON_RAMP_M, 0.0), (g.elevon_y0_m, 1.0), (SPAN_M / 2, 1.0)):
+    y_edge = SPAN_M / 2 - WINGLET_JOINT_EDGE_M
+    for y, flap in ((0.0, 0.0), (g.elevon_y0_m - ELEVON_RAMP_M, 0.0), (g.elevon_y0_m, 1.0), (y_edge, 1.0)):
         out.append(asb.WingXSec(xyz_le=[y * math.tan(SWEEP_LE_RAD) - x0, side * y, 0.0], chord=g.chord(y),
                                 twist=WASHOUT_DEG * y / (SPAN_M / 2) + flap * flap_twist_deg, airfoil=AIRFOIL))
+    y = SPAN_M / 2
+    out.append(asb.WingXSec(xyz_le=[y * math.tan(SWEEP_LE_RAD) - x0, side * y, 0.0], chord=g.chord(y), twist=0.0,
+                            airfoil=AIRFOIL))
     return out
 
 
-def _winglet_sections(g: Geometry, x0: float, side: int) -> list:
+def _winglet_top(g: Geometry, x0: float, side: int):
     x_tip = SPAN_M / 2 * math.tan(SWEEP_LE_RAD)
-    root = asb.WingXSec(xyz_le=[x_tip - x0, side * SPAN_M / 2, 0.0], chord=g.tip_chord_m, airfoil=WINGLET_AIRFOIL)
-    top = asb.WingXSec(xyz_le=[x_tip + g.winglet_h_m * math.tan(WINGLET_SWEEP_RAD) - x0, side * SPAN_M / 2,
-                               g.winglet_h_m],
-                       chord=2 * g.winglet_area_m2 / g.winglet_h_m - g.tip_chord_m, airfoil=WINGLET_AIRFOIL)
-    return [root, top]
+    return asb.WingXSec(xyz_le=[x_tip + g.winglet_h_m * math.tan(WINGLET_SWEEP_RAD) - x0, side * SPAN_M / 2,
+                                g.winglet_h_m],
+                        chord=2 * g.winglet_area_m2 / g.winglet_h_m - g.tip_chord_m, airfoil=WINGLET_AIRFOIL)
 
 
-def _half_wing(g: Geometry, side: int, flap_twist_deg: float, x0: float) -> list[asb.Wing]:
-    """One half wing (side +1 right, -1 left) and its winglet, two surfaces; the elevon as a twist increment.
+def _half_wing(g: Geometry, side: int, flap_twist_deg: float, x0: float) -> asb.Wing:
+    """One half wing (side +1 right, -1 left) with its winglet; the elevon as a twist increment.
 
-    Geometry x is shifted by -x0 (the moment reference at the origin: AeroSandbox rotates the flow about
-    the geometry origin for the rate derivatives). The winglet is a surface of its own (issue 18): on one
-    surface AeroSandbox turns the tip section's twist about the bisector of the wing and winglet (a 45
-    degree mitre), which left the 3 deg of tip washout acting as 2.1 deg and toed the winglet by 2 deg;
-    as two surfaces the tip twists about the wing's own spanwise axis and the winglet has no toe. The
-    left half lists its sections from the tip inwards (and its winglet from the top down): AeroSandbox
-    orients panels and twist axes by the section order, and only with +y ordering does the pair reproduce
-    its own symmetric wing.
+    Geometry x is shifted by -x0 (the moment reference at the origin: AeroSandbox rotates the
+    flow about the geometry origin for the rate derivatives). The left half lists its sections
+    from the winglet inwards: AeroSandbox orients panels and twist axes by the section order, and
+    only with +y ordering does the pair reproduce its own symmetric wing.
     """
-    wing, winglet = _wing_sections(g, flap_twist_deg, x0, side), _winglet_sections(g, x0, side)
-    if side < 0:
-        wing, winglet = wing[::-1], winglet[::-1]
-    tag = "right" if side > 0 else "left"
-    return [asb.Wing(name=tag, symmetric=False, xsecs=wing), asb.Wing(name=f"{tag} winglet", symmetric=False,
-                                                                     xsecs=winglet)]
+    xsecs = _wing_sections(g, flap_twist_deg, x0, side) + [_winglet_top(g, x0, side)]
+    return asb.Wing(name="right" if side > 0 else "left", symmetric=False,
+                    xsecs=xsecs if side > 0 else xsecs[::-1])
 
 
 def airplane(x_ref: float, de_twist_deg: float = 0.0, da_twist_deg: float = 0.0,
              g: Geometry = CENTRAL) -> asb.Airplane:
     """Wing + winglets about the reference x_ref (m aft of the root leading edge); elevator and
     aileron as the equivalent elevon twist (deg, > 0 more lift; aileron > 0 rolls right)."""
-    return asb.Airplane(wings=_half_wing(g, +1, de_twist_deg - da_twist_deg, x_ref)
-                        + _half_wing(g, -1, de_twist_deg + da_twist_deg, x_ref),
+    return asb.Airplane(wings=[_half_wing(g, +1, de_twist_deg - da_twist_deg, x_ref),
+                               _half_wing(g, -1, de_twist_deg + da_twist_deg, x_ref)],
                         xyz_ref=[0.0, 0.0, 0.0], s_ref=g.area_m2, c_ref=g.mac_m, b_ref=SPAN_M)
 
 
 def airplane_symmetric(x_ref: float, g: Geometry = CENTRAL) -> asb.Airplane:
-    """The clean wing as one symmetric AeroSandbox surface with its winglet, for the build-up.
-
-    AeroBuildup (profile drag, induced drag from each surface's own span, stall, Cn_r) takes the wing
-    and winglet as one lifting surface; the mitre at the joint (above) costs its strip model 0.9 deg of
-    the tip's washout, which the lift matching of ``derive`` (data read at the build-up's alpha that
-    gives the lattice's CL) absorbs.
-    """
-    xsecs = _wing_sections(g, 0.0, x_ref, +1) + _winglet_sections(g, x_ref, +1)[1:]
-    w = asb.Wing(name="wing", symmetric=True, xsecs=xsecs)
+    """The clean wing as one symmetric AeroSandbox wing (same sections as ``airplane``)."""
+    w = _half_wing(g, +1, 0.0, x_ref)
+    w.symmetric = True
     return asb.Airplane(wings=[w], xyz_ref=[0.0, 0.0, 0.0], s_ref=g.area_m2, c_ref=g.mac_m, b_ref=SPAN_M)
 
 

@@ -37,6 +37,9 @@ def test_committed_aero_xml_is_what_the_script_writes(derive, derived):
     # and the SHA-256 the script records beside it (checked fast by tests/test_wing_aero.py) is that text's
     out = DEFAULT_AIRCRAFT_DIR / "wing15" / "aero.xml"
     assert derive.sha256_path(out).read_text() == derive.sha256_record(text, "aero.xml")
+    # the model file's CG, masses and inertia are the script's too (the family members' are made from it)
+    for path, body in derive.outputs(derive.CENTRAL, derived).items():
+        assert path.read_text() == body, path
 
 
 def test_model_cg_is_the_derivation_cg(derive, derived):
@@ -67,13 +70,18 @@ def test_lift_slope_against_the_swept_wing_formula(derived):
     assert helmbold < derived["CLa"] < 1.10 * helmbold
 
 
-def test_lateral_derivatives_have_their_physical_signs(derived):
+def test_lateral_derivatives_have_their_physical_signs(derive, derived):
     d = derived["deriv"]
-    i = 2  # alpha 4 deg, near cruise
+    row = derive.DERIV_ROWS_DEG.index
+    i = row(4.0)  # near cruise
     assert d["Clb"][i] < 0 and d["Cnb"][i] > 0 and d["CYb"][i] < 0  # dihedral effect, weathercock
     assert d["Clp"][i] < 0 and d["Cnr"][i] < 0 and d["Cmq"][i] < 0  # damping
-    # swept-wing dihedral effect and Cl_r grow with CL (alpha)
-    assert d["Clb"][0] > d["Clb"][2] > d["Clb"][4]
-    assert d["Clr"][0] < d["Clr"][2] < d["Clr"][4]
+    # swept-wing dihedral effect and Cl_r grow with CL (alpha) up to the stall, and fall with it past
+    lo, hi, past = row(-4.0), row(12.0), row(20.0)
+    assert d["Clb"][lo] > d["Clb"][i] > d["Clb"][hi] and d["Clb"][past] > d["Clb"][hi]
+    assert d["Clr"][lo] < d["Clr"][i] < d["Clr"][hi] and d["Clr"][past] < d["Clr"][hi]
+    # on the lift line the tables are the lattice's own values
+    for a, k in ((-4.0, 0), (0.0, 1), (4.0, 2), (8.0, 3)):
+        assert d["Clb"][row(a)] == pytest.approx(derived["lattice"]["Clb"][k], rel=1e-9)
     c = derived["ctrl"]
     assert c["CLde"][i] > 0 and c["Cmde"][i] < 0 and c["Clda"][i] > 0
