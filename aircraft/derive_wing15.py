@@ -101,7 +101,10 @@ POST_STALL_WIDTH_DEG = 6.0  # (E) past the stall the wing's forces blend into a 
 # deflection x K'(deflection), per elevon.
 FLAP_KPRIME = ((0.0, 1.0), (10.0, 1.0), (15.0, 0.88), (20.0, 0.75), (25.0, 0.66), (30.0, 0.58))
 
-VLM_RES = dict(spanwise_resolution=8, chordwise_resolution=8)
+# Uniform spanwise spacing: AeroSandbox's default cosine spacing crowds each segment's ends with panels of a
+# fraction of a millimetre at the 1 cm strip before the winglet joint, where the lattice went ill-conditioned
+# (the 0.363 m^2 member's elevator effectiveness at 0 deg alpha came out -32 per rad of twist against +3.5).
+VLM_RES = dict(spanwise_resolution=8, chordwise_resolution=8, spanwise_spacing_function=np.linspace)
 ALPHA_DERIV_DEG = (-4.0, 0.0, 4.0, 8.0, 12.0)  # where the lattice is run for the lateral derivatives
 # rows of the derivative tables in aero.xml: past the stall, so that JSBSim holds no value of attached
 # flow beyond the table's end (above 30 deg it holds the 30 deg row, a flat plate's CL)

@@ -161,7 +161,7 @@ def stability_derivatives(wing: JSBSimWing, trim: TrimPoint) -> dict:
     beta at the trimmed airspeed, the non-dimensional rates (p b/2V, q c/2V, r b/2V), and the elevon
     deflections as the aerodynamics define them (de > 0 trailing edge down, da > 0 right elevon up,
     rolling right), each elevon settled by its servo. Also CLmax and its alpha with the elevons neutral
-    (0.25 deg steps at the trimmed airspeed).
+    (0.5 deg steps from 8 to 20 deg at the trimmed airspeed).
     """
     va, al, th = trim.airspeed_mps, trim.alpha_rad, trim.pitch_rad
     m = wing.mass_properties()
@@ -188,7 +188,7 @@ def stability_derivatives(wing: JSBSimWing, trim: TrimPoint) -> dict:
         ctrl.append((out[0] - out[1]) / (2 * _CONTROL_STEP * lim) * (-1 if de else 1))
     d_de, d_da = ctrl
     wing.set_controls(0.0, 0.0, u0[2])
-    alphas = np.radians(np.arange(6.0, 24.01, 0.25))
+    alphas = np.radians(np.arange(8.0, 20.01, 0.5))
     cl = np.array([_coefficients(wing, va, a, 0.0, th)[0] for a in alphas])
     wing.set_controls(*u0)
     j = int(np.argmax(cl))

@@ -93,6 +93,18 @@ def _derivative_table(t: AeroTables, prop: str, *, axis: str) -> tuple[np.ndarra
 
 
 @pytest.mark.parametrize("name", MEMBERS)
+def test_control_derivatives_have_their_physical_signs_on_every_row(name):
+    # elevator: more lift and nose down for trailing edge down; aileron: rolls right; on every row of every
+    # member (a lattice gone ill-conditioned at the winglet joint gave one member CL_de -31 at -8 deg)
+    t = _tables(name)
+    for prop, axis, sign in (("aero/de-eff-rad", "PITCH", -1), ("aero/da-eff-rad", "ROLL", +1)):
+        _, v = _derivative_table(t, prop, axis=axis)
+        assert np.all(sign * v > 0.2), (prop, v)
+    rows = np.array(t._table("aero/cl-static").find("tableData").text.split(), dtype=float).reshape(-1, 2)
+    assert np.all((rows[:, 1] > 1.0) & (rows[:, 1] < 2.5)), rows
+
+
+@pytest.mark.parametrize("name", MEMBERS)
 def test_cn_beta_is_positive_from_cruise_to_past_the_stall(name):
     # Issue 18: the tables end past the stall (30 deg; JSBSim holds that row, a flat plate's lift, beyond)
     # and the wing's own directional term (DATCOM) is in: Cn_beta > 0 on every row from the cruise alpha on
@@ -144,10 +156,10 @@ def test_derivatives_read_back_from_jsbsim_are_the_tables(readback):
     assert d["CL_alpha"] == pytest.approx(cl_a, rel=0.01)
     assert d["Cm_alpha"] == pytest.approx(cm_a, rel=0.02)
     # clean CLmax: the lift table's maximum near 11 m/s
-    grid = np.arange(6.0, 24.01, 0.25)
+    grid = np.arange(8.0, 20.01, 0.5)
     lift = [t.lift(x, 11.0) for x in grid]
     assert d["CLmax"] == pytest.approx(max(lift), rel=0.005)
-    assert d["alpha_stall_deg"] == pytest.approx(grid[int(np.argmax(lift))], abs=0.25)
+    assert d["alpha_stall_deg"] == pytest.approx(grid[int(np.argmax(lift))], abs=0.5)
 
 
 def test_clmax_is_raymers_rule_on_the_mh45(derive):

@@ -34,10 +34,10 @@
   </metrics>
 
   <mass_balance>
-    <!-- 3S1P aircraft, pack included (component build-up, README; pack at x -0.0504 m). -->
+    <!-- 3S1P aircraft, pack included (component build-up, README; pack at x -0.0507 m). -->
     <ixx unit="KG*M2"> 0.0835 </ixx>
     <iyy unit="KG*M2"> 0.0193 </iyy>
-    <izz unit="KG*M2"> 0.1027 </izz>
+    <izz unit="KG*M2"> 0.1028 </izz>
     <ixz unit="KG*M2"> 0 </ixz>
     <emptywt unit="KG"> 0.799 </emptywt>
     <location name="CG" unit="M"> <x> 0.2026 </x> <y> 0 </y> <z> 0 </z> </location>

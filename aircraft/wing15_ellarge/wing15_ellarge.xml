@@ -29,24 +29,24 @@
     <htailarm unit="M"> 0 </htailarm>
     <vtailarea unit="M2"> 0 </vtailarea>
     <vtailarm unit="M"> 0 </vtailarm>
-    <location name="AERORP" unit="M"> <x> 0.2028 </x> <y> 0 </y> <z> 0 </z> </location>
+    <location name="AERORP" unit="M"> <x> 0.2027 </x> <y> 0 </y> <z> 0 </z> </location>
     <location name="EYEPOINT" unit="M"> <x> 0.05 </x> <y> 0 </y> <z> 0.02 </z> </location>
-    <location name="VRP" unit="M"> <x> 0.2028 </x> <y> 0 </y> <z> 0 </z> </location>
+    <location name="VRP" unit="M"> <x> 0.2027 </x> <y> 0 </y> <z> 0 </z> </location>
   </metrics>
 
   <mass_balance>
-    <!-- 3S1P aircraft, pack included (component build-up, README; pack at x -0.0495 m). -->
+    <!-- 3S1P aircraft, pack included (component build-up, README; pack at x -0.0503 m). -->
     <ixx unit="KG*M2"> 0.0835 </ixx>
-    <iyy unit="KG*M2"> 0.0192 </iyy>
+    <iyy unit="KG*M2"> 0.0193 </iyy>
     <izz unit="KG*M2"> 0.1027 </izz>
     <ixz unit="KG*M2"> 0 </ixz>
     <emptywt unit="KG"> 0.799 </emptywt>
-    <location name="CG" unit="M"> <x> 0.2028 </x> <y> 0 </y> <z> 0 </z> </location>
+    <location name="CG" unit="M"> <x> 0.2027 </x> <y> 0 </y> <z> 0 </z> </location>
     <!-- The second 3-cell string of the 3S2P pack: 0 kg for 3S1P, set at run time
          through inertia/pointmass-weight-lbs[0]. Placed on the CG (the builder balances it). -->
     <pointmass name="second_string">
       <weight unit="KG"> 0.0 </weight>
-      <location unit="M"> <x> 0.2028 </x> <y> 0 </y> <z> 0 </z> </location>
+      <location unit="M"> <x> 0.2027 </x> <y> 0 </y> <z> 0 </z> </location>
     </pointmass>
   </mass_balance>
 
