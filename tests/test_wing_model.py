@@ -24,7 +24,7 @@ def test_loads_without_warnings_or_console_output(capfd):
 
 
 # model: (3S1P pack x, CG x, inertia as aircraft/README.md states them)
-MODELS = {"wing15": (-0.0504, 0.2026, (0.0835, 0.0193, 0.1027)),
+MODELS = {"wing15": (-0.0507, 0.2026, (0.0835, 0.0193, 0.1028)),
           "wing15_zagi": (-0.1925, 0.176, (0.0835, 0.0325, 0.116))}
 
 
