@@ -124,7 +124,9 @@ def _trim(wing: JSBSimWing, unpack, x0, lb, ub, tol: float, rows=None) -> TrimPo
     for _ in range(2):
         pt = _point(wing, *unpack(x), res)
         wing.battery.prime(pt.battery_current_a)
-        x, res = _solve(fun, x, lb, ub, tol)
+        # a pass that stalls short of the tolerance (the heavy member of the wing family, issue 18, at
+        # 1.8e-4 on a fresh pack) is retried as the first solution is: the same start first
+        x, res = _first_solution(fun, x, lb, ub, tol)
     return _point(wing, *unpack(x), res)
 
 
