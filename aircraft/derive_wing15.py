@@ -2,8 +2,9 @@
 default model, aircraft/wing15 (aircraft/wing15_zagi keeps the Zagi-based set it flew on before).
 
     pip install -e '.[derive]'
-    python aircraft/derive_wing15.py            # writes aircraft/wing15/aero.xml, prints a summary
-    python aircraft/derive_wing15.py --check    # exit 1 if the committed file differs
+    python aircraft/derive_wing15.py            # writes aircraft/wing15/ (aero.xml, its SHA-256, wing15.xml)
+    python aircraft/derive_wing15.py --family   # every member of the family of plausible wings (FAMILY)
+    python aircraft/derive_wing15.py --member wing15_wl08 [--check]   # one member; --check: exit 1 if it differs
 
 Beside its output the script records the file's SHA-256 (aircraft/wing15/aero.xml.sha256, in the
 format of sha256sum), so that a fast test can tell a hand edit of aero.xml from a regenerated file
@@ -23,9 +24,14 @@ Method (AeroSandbox):
   quarter-chord moment; NeuralFoil's MH 45 gives the viscous lift effectiveness (tau scaled by its
   ratio to thin-airfoil tau) and the deflection drag. The shift enters the vortex lattice as a twist
   of the elevon span, so roll and pitch control carry the 3-D (induced) reduction.
-- AeroBuildup (NeuralFoil sections) gives the viscous part: the profile drag, the lift and moment
-  departures from linear near and past CLmax, at several airspeeds (Reynolds numbers). Beyond
+- AeroBuildup (NeuralFoil sections) gives the viscous part: the profile drag, the moment's
+  departure from linear near the stall, at several airspeeds (Reynolds numbers). Beyond
   20 deg the tables blend into a flat plate by 30 deg.
+- Issue 18: the maximum lift is Raymer's 0.9 clmax cos(sweep) on the MH 45's published clmax, past
+  the stall the forces blend into the flat plate; the wing's own Cn_beta (DATCOM 5.1.2.1) is added to
+  the lattice's; the derivative tables run to 30 deg through the lift; the elevons lose effectiveness
+  at large throws (DATCOM K'); the section flap moment is thin-airfoil theory's; the winglet joint is
+  untwisted (no mitre). The airframe's unknowns are a ``Geometry``; FAMILY lists the plausible wings.
 - Parasitic drag not on the wing (pod, motor, antennas, horns, gaps) and the hand-built surface
   finish: the README's build-up items.
 
