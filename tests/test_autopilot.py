@@ -158,15 +158,16 @@ def test_imav2017_in_6dof_holds_altitude_and_airspeed_and_converges(tmp_path, ve
     assert s["max_airspeed_error_mps"] <= 1.0
     assert s["final_phase_error_max_rad"] <= 0.05
     assert not s["left_area"]
-    # energy per aircraft: measured over seeds 2017 / 1 / 2 x the three aircraft (this release), TECS
-    # 1.128-1.135 Wh (mean 1.131, std 0.002), classic 1.144-1.151 Wh (mean 1.146, std 0.002): about 27 W
-    # for 150 s. Bound: the mean +-0.015 Wh (7 std; 1.3 % of the energy), each vertical its own
+    # energy per aircraft: measured on issue 18's corrected wing, seed 2017 x the three aircraft and the
+    # family study's seeds 1 / 2 (fleet means): TECS 1.101-1.104 Wh (mean 1.103), classic 1.115-1.119 Wh
+    # (mean 1.117): about 26.5 W for 150 s (before issue 18: 1.131 and 1.146). Bound: the mean +-0.015 Wh
+    # (as before; 1.4 % of the energy), each vertical its own
     lo, hi = ENERGY_WH_BOUNDS[vertical]
     assert all(lo < e < hi for e in s["energy_used_wh"].values()), s["energy_used_wh"]
     assert (out / "plots" / "sixdof.png").stat().st_size > 0
 
 
-ENERGY_WH_BOUNDS = {"tecs": (1.131 - 0.015, 1.131 + 0.015), "classic": (1.146 - 0.015, 1.146 + 0.015)}
+ENERGY_WH_BOUNDS = {"tecs": (1.103 - 0.015, 1.103 + 0.015), "classic": (1.117 - 0.015, 1.117 + 0.015)}
 
 
 def test_autopilot_config_defaults_are_the_design_defaults():
