@@ -9,13 +9,15 @@ import numpy as np
 import pytest
 
 from autopilot.curves import CURVES, curve_from_params
+from autopilot.paths import PATHS, PathCurve, build_path, path_from_params
 from experiments.analysis.export import EXPORTERS
 from experiments.runfile import AIRCRAFT_VARS, Termination
 from experiments.simulation.config import parse_config
 from experiments.simulation.vehicles import VEHICLES
 from fdm.records import FleetState
 from formation.consensus import RadiusConsensus
-from formation.laws import LAWS, LawSettings
+from fdm.earth import wrap_pi
+from formation.laws import LAWS, ConsensusLaw, LawSettings
 from formation.node import FormationNode, NodeSettings, OwnSense
 from tests.conftest import on_circle
 
@@ -26,10 +28,35 @@ EDGES = [(0, 1), (1, 2), (1, 3), (3, 4)]  # a tree of five aircraft, ids 10..14
 @pytest.mark.parametrize("direction", [-1, 1])
 def test_law_node_and_matrix_form_agree_bit_for_bit(name, direction):
     """Five on-board nodes, each told its neighbours' exact phases, give the matrix form's u_r exactly."""
-    rng = np.random.default_rng(5)
     law = LAWS[name](LawSettings(direction, 10.0, 6.0))
     assert law.name == name and isinstance(law.predictions_apply, bool) and isinstance(law.saturates, bool)
     assert law.node in ("standard", "paparazzi")
+    _node_and_matrix_agree(law, direction)
+
+
+class _WrapFirst(ConsensusLaw):
+    """A subclass that changes only the row error (the offset after the wrap, as Paparazzi's module)."""
+
+    name = "wrap_first_test"
+    predictions_apply = False
+
+    def errors(self, theta_i, theta_j, offset_rad):
+        return wrap_pi(np.asarray(theta_i) - theta_j) - offset_rad
+
+
+@pytest.mark.parametrize("direction", [-1, 1])
+def test_a_law_that_changes_only_the_row_error_is_flown_with_it_on_board(direction):
+    """Regression: the paper's law sums one node's rows in floats; a subclass's own ``errors`` must still
+    be what the node flies (the fast path once summed the paper's errors for it, silently)."""
+    law = _WrapFirst(LawSettings(direction, 10.0, 6.0))
+    u = _node_and_matrix_agree(law, direction)
+    paper = _node_and_matrix_agree(ConsensusLaw(LawSettings(direction, 10.0, 6.0)), direction)
+    assert u != paper  # the long-way rows (|wrap(theta_i - theta_j) - delta| > pi) change sign
+
+
+def _node_and_matrix_agree(law, direction) -> list[float]:
+    rng = np.random.default_rng(5)
+    flown = []
     desired = rng.uniform(-math.pi, math.pi, len(EDGES))
     matrix = RadiusConsensus(EDGES, 5, desired, 10.0, 6.0, direction, law=law)
     neighbours = {k: {} for k in range(5)}
@@ -52,6 +79,8 @@ def test_law_node_and_matrix_form_agree_bit_for_bit(name, direction):
             assert u_node[-1] == matrix.radius_correction(theta_k)[k]
         if law.saturates:  # a law that clips keeps |u_r| within max_radius_change_m
             assert all(abs(u) <= 6.0 for u in u_node)
+        flown += u_node
+    return flown
 
 
 def _small_config(model):
@@ -102,6 +131,31 @@ def test_curve_kind_keeps_the_contract(name):
     assert seg == pytest.approx(curve.length_m(), rel=1e-3)
     assert 0.0 < curve.smallest_size_m() < curve.length_m()
     assert curve.length_m(2.0) > curve.length_m()  # u_r > 0 grows the level set
+
+
+@pytest.mark.parametrize("name", sorted(PATHS))
+def test_path_kind_keeps_the_contract(name):
+    """A parametric path (autopilot.paths.Path): f, f', f'' as (3, n) arrays, its length that of its polyline,
+    the round trip through params(), and its view as a curve (PathCurve) on itself."""
+    from tests.test_paths import KEYS
+
+    kind = PATHS[name]
+    keys = {k: KEYS[name][k] for k in kind.config_keys}
+    for arc in (False, True):
+        path = build_path(name, (5.0, -3.0), 0.4, 60.0, keys, arc)
+        assert path.dims in (2, 3) and path.dims == kind.dims
+        w = np.linspace(0.0, 2.0 * math.pi, 2001)
+        f0, f1, f2 = path.evaluate(w)
+        assert f0.shape == f1.shape == f2.shape == (3, w.size)
+        seg = np.sqrt(np.sum(np.diff(f0[: path.dims], axis=1) ** 2, axis=0)).sum()
+        assert seg == pytest.approx(path.length_m(), rel=1e-5)
+        np.testing.assert_array_equal(path_from_params(path.params()).evaluate(w)[0], f0)
+        curve = PathCurve(path)
+        e, n = curve.points(181)
+        np.testing.assert_allclose(curve.distance_m(e, n), 0.0, atol=1e-6)
+        assert curve_from_params(curve.params()).length_m() == pytest.approx(curve.length_m(), rel=1e-12)
+        theta = curve.phase_rad(e, n)
+        assert np.all((theta >= -math.pi) & (theta <= math.pi))
 
 
 @pytest.fixture(scope="module")

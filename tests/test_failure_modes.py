@@ -348,15 +348,21 @@ def test_a_sweep_run_that_cannot_write_stops_the_sweep(tmp_path, monkeypatch):
 # --- 3. signals ---------------------------------------------------------------------------------------
 
 def test_sigterm_keeps_the_log_like_ctrl_c_with_its_own_status(tmp_path):
-    out = tmp_path / "o"
-    p = _popen("run", IMAV, "--out", out, "--set", "duration_s=20000", "--set", "log_dt_s=1.0")
-    deadline = time.monotonic() + 60
-    while not list(tmp_path.glob(".o.*.part/config.yaml")) and time.monotonic() < deadline:
-        time.sleep(0.05)
-    time.sleep(1.5)
-    p.send_signal(signal.SIGTERM)
-    _, err = p.communicate(timeout=60)
-    assert p.returncode == 143, err
+    # the signal must reach the run's loop: on a loaded machine set-up can outlast a fixed wait, and a
+    # SIGTERM there is the "before the loop" case (previous untouched), so wait longer and try again
+    for wait_s in (1.5, 5.0, 15.0):
+        out = tmp_path / "o"
+        p = _popen("run", IMAV, "--out", out, "--set", "duration_s=20000", "--set", "log_dt_s=1.0")
+        deadline = time.monotonic() + 60
+        while not list(tmp_path.glob(".o.*.part/config.yaml")) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(wait_s)
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=60)
+        assert p.returncode == 143, err
+        if "terminated at t=" in err:
+            break
+        assert _one_line(err) == "dcfsim: terminated" and not out.exists()  # before the loop: nothing kept
     assert _one_line(err).startswith("dcfsim: terminated at t=")
     s = json.loads((out / "summary.json").read_text())
     assert s["status"] == "interrupted"
@@ -397,19 +403,27 @@ def _state(pid) -> str:
 
 
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
-@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
-def test_a_killed_sweep_leaves_no_worker_behind_and_resumes_the_missing_runs(tmp_path, sig):
+@pytest.mark.parametrize("sig,executor", [
+    (signal.SIGKILL, ()), (signal.SIGTERM, ()),
+    pytest.param(signal.SIGKILL, ("--dask", "local"), marks=pytest.mark.slow),
+], ids=["kill-9 pool", "SIGTERM pool", "kill-9 dask local"])
+def test_a_killed_sweep_leaves_no_worker_behind_and_resumes_the_missing_runs(tmp_path, sig, executor):
     from experiments.apps.sweep import load_sweep, read_summary
 
     sweep = tmp_path / "sweep.yaml"
     sweep.write_text(yaml.safe_dump({"base": str(IMAV), "parameters": {"duration_s": [40.0], "seed": [1, 2, 3, 4]}}))
     out = tmp_path / "s"
-    p = _popen("sweep", sweep, "--out", out, "--workers", "2", "--quiet", "--no-plots")
+    p = _popen("sweep", sweep, "--out", out, "--workers", "2", "--quiet", "--no-plots", *executor)
     deadline = time.monotonic() + 90
-    while len(_descendants(p.pid)) < 2 and time.monotonic() < deadline:
+    # the pool's two workers; a local Dask cluster's two worker processes beside multiprocessing's tracker
+    want = 2 if not executor else 3
+    while len(_descendants(p.pid)) < want and time.monotonic() < deadline:
         time.sleep(0.1)
     workers = _descendants(p.pid)
-    assert len(workers) >= 2
+    assert len(workers) >= want
+    if executor:  # until a run has started on the cluster
+        while not (out / "runs").exists() and time.monotonic() < deadline:
+            time.sleep(0.1)
     time.sleep(1.0)
     os.kill(p.pid, sig)
     p.communicate(timeout=30)  # returns: no worker holds the pipes

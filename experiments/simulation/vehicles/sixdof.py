@@ -106,9 +106,19 @@ class SixDofVehicles:
         # small fleets: plain floats end to end (numpy's per-call cost dominates 3 wings); big ones: arrays
         self._rows = self.autopilot.backend == "scalar"
         n = self.n
-        self._arr = {k: np.zeros(n) for k in ("east_m", "north_m", "up_m", "vel_e_mps", "vel_n_mps", "airspeed_mps",
-                                              "heading_e", "heading_n", "bank_rad")}
+        # the wings' sense() rows land in one (13, n) buffer (one conversion a tick); the fleet state's arrays
+        # are views of its rows, plus the heading vector computed from the yaw row
+        self._sensed = np.zeros((13, n))
+        b = self._sensed
+        self._arr = {"east_m": b[0], "north_m": b[1], "up_m": b[2], "vel_e_mps": b[3], "vel_n_mps": b[4],
+                     "airspeed_mps": b[5], "bank_rad": b[6], "heading_e": np.zeros(n), "heading_n": np.zeros(n)}
+        # the logged extras: the wings' log_values() columns and their wind as rows of two buffers (one copy
+        # each at a log tick), the setpoints in arrays of their own
+        self._logged = np.zeros((len(self._EXTRA_COLS), n))
+        self._wind = np.zeros((3, n))
         self._extra = {k: np.zeros(n) for k in {**SIXDOF_VARS, **WIND_VARS}}
+        self._extra.update(zip(self._EXTRA_COLS, self._logged))
+        self._extra.update(zip(("wind_e_mps", "wind_n_mps", "wind_u_mps"), self._wind))
         self._tick = 0
         self._failure: Termination | None = None
         a = self._arr
@@ -121,13 +131,11 @@ class SixDofVehicles:
     def _read_all(self, states) -> None:
         """Every wing's WingSense (rows of its fields, or an (n, 13) array), and the fleet arrays from it."""
         self._states = states
-        c = WingSense(*np.array(states).T)  # one conversion, then row views: cheaper than per-column lists
+        b = self._sensed
+        b.T[:] = states  # one conversion into the buffer whose rows the fleet state's arrays are
         a = self._arr
-        a["east_m"][:], a["north_m"][:], a["up_m"][:] = c.east_m, c.north_m, c.up_m
-        a["vel_e_mps"][:], a["vel_n_mps"][:], a["airspeed_mps"][:] = c.vel_e_mps, c.vel_n_mps, c.airspeed_mps
-        np.cos(c.yaw_rad, out=a["heading_e"])
-        np.sin(c.yaw_rad, out=a["heading_n"])
-        a["bank_rad"][:] = c.roll_rad
+        np.cos(b[8], out=a["heading_e"])  # row 8: yaw (WingSense's order)
+        np.sin(b[8], out=a["heading_n"])
         self._extras_tick = -1
 
     _EXTRA_COLS = WingLog._fields[:-1]  # every logged field but the ground-strike latch
@@ -142,11 +150,14 @@ class SixDofVehicles:
             return
         self._extras_tick = self._tick
         logged = self.fleet.log_values()  # (n, 13): the WingLog fields, the strike latch as 1.0 / 0.0
-        x = self._extra
-        for name, col in zip(self._EXTRA_COLS, logged.T):
-            x[name][:] = col
-        x["wind_e_mps"][:], x["wind_n_mps"][:], x["wind_u_mps"][:] = self.fleet.wind_enu().T
-        if self._failure is None:
+        cols = self._logged
+        cols.T[:] = logged[:, :cols.shape[0]]  # the extras' rows (self._extra's arrays are views of them)
+        self._wind.T[:] = self.fleet.wind_enu()
+        # the failure checks below, wing by wing, only when some wing needs one (the same conditions)
+        # (a wider net is harmless: the loop decides): a strike latch, an empty pack, or a non-finite value
+        # among the sensed rows 0-6 (position, velocity, airspeed, roll), which turns their sum non-finite
+        if self._failure is None and ((logged[:, 12] > 0.5).any() or (cols[9] <= 0.0).any()
+                                      or not math.isfinite(self._sensed[:7].sum())):
             t = self._tick * self.dt_s
             for i, (row, state) in enumerate(zip(logged.tolist(), self._states)):
                 r, s = WingLog(*row[:-1], row[-1] > 0.5), WingSense(*state)
