@@ -222,7 +222,8 @@ def coefficients_from_linear_model(A, B, airspeed_mps: float, pitch_trim_rad: fl
 
 
 def closed_loop_bank_step(A, B, g: Gains, bank_rad: float, dt_s: float, steps: int, substeps: int = 2,
-                          servo_lag_s: float = 0.03, servo_rate: float = 16.0, states: bool = False):
+                          servo_lag_s: float = 0.03, servo_rate: float = 16.0, states: bool = False,
+                          effectiveness=None):
     """Bank (rad) at the end of each control tick after a bank step, from the full linear model with the
     designed roll and pitch loops closed (throttle held), the yaw damper with them: the independent truth
     for the 6-DOF roll lag.
@@ -236,6 +237,12 @@ def closed_loop_bank_step(A, B, g: Gains, bank_rad: float, dt_s: float, steps: i
     Unlike 2 zeta / wn of the reduced roll loop this keeps the sideslip (adverse yaw, dutch roll,
     dihedral effect), the tick's delay and the saturation of a large step. ``states``: the whole state at
     the end of each tick (steps x 8) instead of the bank.
+
+    ``effectiveness``: (positions, effective), each elevon's effective deflection against its position in
+    normalised travel (``fdm.linmodel.elevon_effectiveness``: a derived wing's large-throw loss, DATCOM K').
+    The airframe then takes each elevon's effective deviation from the trim, over the table's slope at the
+    trim (which B already holds), instead of its deviation: a 20 deg step throws the elevons past 10 deg,
+    where the loss begins. None: the deflection as it is.
     """
     import numpy as np
     from scipy.linalg import expm
@@ -256,6 +263,17 @@ def closed_loop_bank_step(A, B, g: Gains, bank_rad: float, dt_s: float, steps: i
     x = np.zeros(n)
     servo = np.array([0.0, 0.0])  # left, right elevon deviations from trim (normalised)
     a_lag = 1.0 - np.exp(-h / servo_lag_s)
+    if effectiveness is not None:
+        pos, eff = (np.asarray(v, dtype=float) for v in effectiveness)
+        t0, d = g.elevator_trim, 1e-4
+        f0 = np.interp(t0, pos, eff)
+        slope = (np.interp(t0 + d, pos, eff) - np.interp(t0 - d, pos, eff)) / (2 * d)
+
+        def effective(s):
+            return (np.interp(s + t0, pos, eff) - f0) / slope
+    else:
+        def effective(s):
+            return s
     out = []
     for _ in range(steps):
         yaw_ff = -g.roll_kr * washout.update(x[R], dt_s) if g.roll_kr else 0.0
@@ -268,7 +286,8 @@ def closed_loop_bank_step(A, B, g: Gains, bank_rad: float, dt_s: float, steps: i
         for _ in range(substeps):
             step = np.clip(a_lag * (cmd - servo), -servo_rate * h, servo_rate * h)
             servo = servo + step
-            de, da = (servo[0] + servo[1]) / 2.0, (servo[1] - servo[0]) / 2.0
+            e = effective(servo)
+            de, da = (e[0] + e[1]) / 2.0, (e[1] - e[0]) / 2.0
             x = Ad @ x + Bd @ np.array([de, da])
         out.append(x.copy() if states else x[PHI])
     return np.array(out)

@@ -411,6 +411,12 @@ class JSBSimWing:
     def _get(self, name: str) -> float:
         return self._n[name].get_double_value()
 
+    def property_value(self, name: str) -> float | None:
+        """A JSBSim property of the loaded model by name, None if the model has no such property
+        (for analysis, not the flight loop: a lookup by name each call)."""
+        pm = self._fdm.get_property_manager()
+        return pm.get_node(name).get_double_value() if pm.hasNode(name) else None
+
     def reset(self, init: WingInit) -> None:
         """Put the aircraft at ``init`` (fresh battery at ``init.soc``, time 0)."""
         p = self.params

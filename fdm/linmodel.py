@@ -127,6 +127,30 @@ def control_matrix(wing: JSBSimWing, trim: TrimPoint) -> np.ndarray:
     return b
 
 
+def elevon_effectiveness(wing: JSBSimWing, trim: TrimPoint, points: int = 41) -> tuple[np.ndarray, np.ndarray]:
+    """Each elevon's effective deflection against its command, both in normalised travel (1 =
+    ``elevon_max_rad``), as the flown aerodynamics take it: (commands, effective), odd and increasing.
+
+    Both elevons at each command of an even grid over [-1, 1], the servos settled at the trim's flight
+    condition, then the settled ``fcs/elevon-left-pos-rad`` and the aerodynamics' ``aero/elevon-left-eff-rad``
+    (the large-throw loss, DATCOM K', of a model derived by aircraft/derive_wing15.py) read back. A model
+    without that property takes the deflection as it is: the identity.
+    """
+    cmd = np.linspace(-1.0, 1.0, points)
+    if wing.property_value("aero/elevon-left-eff-rad") is None:
+        return cmd, cmd.copy()
+    lim = wing.elevon_max_rad
+    pos, eff = np.empty(points), np.empty(points)
+    for i, c in enumerate(cmd):
+        wing.set_elevons(c, c)
+        wing.set_flight_condition(trim.airspeed_mps, trim.alpha_rad, trim.beta_rad, trim.bank_rad, trim.pitch_rad,
+                                  settle_steps=SETTLE_STEPS)
+        pos[i] = wing.property_value("fcs/elevon-left-pos-rad") / lim
+        eff[i] = wing.property_value("aero/elevon-left-eff-rad") / lim
+    wing.set_controls(trim.elevator, trim.aileron, trim.throttle)
+    return pos, eff
+
+
 # --- non-dimensional derivatives, read back from the flown model ------------------------------------
 
 _DERIV_STEP_RAD = math.radians(0.5)  # alpha, beta

@@ -205,9 +205,10 @@ def test_reduced_roll_loop_step_is_the_designed_damping_and_bandwidth():
 @pytest.fixture(scope="module")
 def linear_bank_step(cfg):
     """The design's prediction of the 6-DOF bank step: the full linear model of the trimmed wing with the
-    designed roll and pitch loops closed as the autopilot runs them (autopilot.design.closed_loop_bank_step)."""
+    designed roll and pitch loops closed as the autopilot runs them (autopilot.design.closed_loop_bank_step),
+    each elevon's large-throw loss read back from the model (fdm.linmodel.elevon_effectiveness)."""
     from fdm.jsbsim_wing import GeodeticOrigin, JSBSimWing, WingInit, WingParams
-    from fdm.linmodel import control_matrix, state_matrix
+    from fdm.linmodel import control_matrix, elevon_effectiveness, state_matrix
     from fdm.trim import trim_level
 
     a, o, j = cfg.aircraft[0], cfg.origin, cfg.jsbsim
@@ -219,20 +220,22 @@ def linear_bank_step(cfg):
     dt = cfg.step_s
     n = int(round(2.0 / dt))
     substeps = int(round(j.fdm_rate_hz / j.control_rate_hz))
-    return dt * np.arange(1, n + 1), closed_loop_bank_step(A, B, g, math.radians(20.0), dt, n, substeps)
+    return dt * np.arange(1, n + 1), closed_loop_bank_step(A, B, g, math.radians(20.0), dt, n, substeps,
+                                                           effectiveness=elevon_effectiveness(wing, tp))
 
 
 def test_6dof_bank_step_is_the_designed_closed_loop(cfg, linear_bank_step):
     """20 deg bank step, 2 s, the three aircraft of imav2017 (their own sensor noise each), against the
-    design's linear prediction (the fixture: 3.4 deg overshoot, into +-2 deg by 0.35 s).
+    design's prediction (the fixture: 3.07 deg overshoot, into +-2 deg by 0.35 s).
 
-    Bounds from the measured spread (5 seeds x 3 aircraft, 15 steps, designed gains): the 6-DOF
-    overshoots the linear model by 1.83 deg (std 0.095, range 1.63-2.00: the sideslip of a 20 deg step
-    is not small), departs from its history by at most 1.84 deg (std 0.096, max 2.00), and settles into
-    +-2 deg in 0.41 s (std 0.067; mean of three aircraft: std 0.039). Bounds: the excess overshoot
-    within 5 std of its mean, the departure below mean + 5 std, the three aircraft's mean settling
-    below mean + 4 std of a three-aircraft mean. Measured with the roll loop at 1.5x its gain: excess
-    overshoot 4.25 deg, departure 5.5-6.3 deg, settling 0.78 s (std 0.085)."""
+    Measured on the derived wing (5 seeds x 3 aircraft, 15 steps, designed gains): the 6-DOF overshoots
+    the prediction by 1.85 deg (std 0.18, range 1.34-2.06: the sideslip of a 20 deg step is not small),
+    that excess is its largest departure from the predicted history, and the three aircraft's mean
+    settles into +-2 deg in 0.416 s (std 0.002). With the roll loop at 1.5x its gain (the prediction
+    kept at the designed gains) the excess is 1.13-1.43 deg and the departure 2.46-2.77 deg (6 steps).
+    Without the large-throw loss in the prediction the departure is 3.49-3.64 deg. Bounds: the excess
+    within 3 std of its mean, the departure below 2.3 deg (between the designed gains' largest and the
+    1.5x gains' smallest), the mean settling below 0.45 s (four ticks above the measured mean)."""
     t, lin = linear_bank_step
     bank = math.radians(20.0)
     _, x = _fly(cfg, bank, 2.0)
@@ -241,9 +244,9 @@ def test_6dof_bank_step_is_the_designed_closed_loop(cfg, linear_bank_step):
     settles = []
     for i in range(phi.shape[1]):
         excess = math.degrees(phi[:, i].max() - bank) - os_lin
-        assert abs(excess - 1.83) < 5 * 0.095, (i, excess)
-        assert math.degrees(np.max(np.abs(phi[:, i] - lin))) < 1.84 + 5 * 0.096, i
+        assert abs(excess - 1.85) < 3 * 0.18, (i, excess)
+        assert math.degrees(np.max(np.abs(phi[:, i] - lin))) < 2.3, i
         _, settle = _step_metrics(t, phi[:, i], bank, math.radians(2.0))
         assert settle is not None, i
         settles.append(settle)
-    assert np.mean(settles) < 0.41 + 4 * 0.039, settles
+    assert np.mean(settles) < 0.45, settles

@@ -137,6 +137,11 @@ def test_roll_lag_of_the_6dof_wing_is_its_closed_loop_linear_model(name):
     On the default wing 2 zeta / wn of the reduced roll loop (0.10 s at 16 rad/s) is not the truth: its
     adverse yaw throws 20 deg of sideslip in the step and its dihedral effect rolls it back. wing15_zagi
     (imav2017_zagi) is held to the same truth here.
+
+    The step throws the elevons past 10 deg, where the derived wing's large-throw loss (DATCOM K') begins:
+    the prediction takes each elevon's effective deflection as the model flies it. Measured: the derived
+    wing 0.142 s flown against 0.135 predicted (0.121 without the loss); at a 5 deg step, within the
+    linear range, 0.104 against 0.103. wing15_zagi has no such loss: 0.177 against 0.179.
     """
     import numpy as np
 
@@ -145,7 +150,7 @@ def test_roll_lag_of_the_6dof_wing_is_its_closed_loop_linear_model(name):
     from experiments.simulation.config import load_config
     from experiments.apps.matching import fit_lag, fit_roll_lag
     from fdm.jsbsim_wing import GeodeticOrigin
-    from fdm.linmodel import control_matrix, state_matrix
+    from fdm.linmodel import control_matrix, elevon_effectiveness, state_matrix
     from fdm.trim import trim_level
 
     from .conftest import CONFIGS
@@ -162,7 +167,7 @@ def test_roll_lag_of_the_6dof_wing_is_its_closed_loop_linear_model(name):
     substeps = int(round(cfg.jsbsim.fdm_rate_hz / cfg.jsbsim.control_rate_hz))
     n = int(round(3.0 / dt))
     bank = math.radians(20.0)
-    phi = closed_loop_bank_step(A, B, g, bank, dt, n, substeps)
+    phi = closed_loop_bank_step(A, B, g, bank, dt, n, substeps, effectiveness=elevon_effectiveness(wing, tp))
     tau_lin = fit_lag(dt * np.arange(1, n + 1), phi, bank)
     tau = fit_roll_lag(cfg)
     assert tau == pytest.approx(tau_lin, rel=0.15)

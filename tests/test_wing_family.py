@@ -228,3 +228,24 @@ def test_member_trims_and_passes_the_aircraft_report_checks(name):
     assert limit == "lift" and 6.0 <= stall.airspeed_mps <= 9.0
     assert math.degrees(stall.elevator_rad) < 25.0 - 10.0
     assert stall.lift_n + stall.thrust_n * math.sin(stall.alpha_rad) == pytest.approx(mass * 9.80665, rel=5e-3)
+
+
+def test_elevon_effectiveness_read_back_is_datcoms_large_throw_loss():
+    """fdm.linmodel.elevon_effectiveness (the closed-loop bank-step prediction's elevons) against USAF DATCOM
+    6.1.1.1's K' of a 20 % chord plain flap, typed here as the truth: 1 to 10 deg, 0.88 at 15, 0.75 at 20,
+    0.66 at 25 deg of travel (the elevon's full 25 deg). The Zagi-data wing has no such loss: the identity."""
+    from fdm.linmodel import elevon_effectiveness
+    from fdm.trim import trim_level
+
+    wing = JSBSimWing(WingParams(), WingInit(), seed=0)
+    pos, eff = elevon_effectiveness(wing, trim_level(wing, 11.0), points=11)
+    assert wing.elevon_max_rad == pytest.approx(math.radians(25.0), rel=1e-3)
+    assert pos == pytest.approx(np.linspace(-1.0, 1.0, 11), abs=1e-6)  # the servos settled on the command
+    datcom = {10.0: 1.0, 15.0: 0.88, 20.0: 0.75, 25.0: 0.66}
+    for deg, k in datcom.items():
+        x = deg / 25.0
+        assert np.interp(x, pos, eff) == pytest.approx(x * k, rel=2e-3), deg
+        assert np.interp(-x, pos, eff) == pytest.approx(-x * k, rel=2e-3), -deg
+    zagi = JSBSimWing(WingParams(model="wing15_zagi"), WingInit(), seed=0)
+    pos, eff = elevon_effectiveness(zagi, trim_level(zagi, 11.0), points=5)
+    assert np.array_equal(pos, eff)

@@ -126,7 +126,10 @@ def test_endurance_in_range(report):
     p_cruise = {round(r["airspeed_mps"]): r for r in rep["trim"]}[11]["power_w"]
     assert 28.4 / p_cruise * 60.0 <= e1 <= 36.2 / p_cruise * 60.0
     assert e1 >= 40.0  # the paper's "up to 40 min" is a field figure: a floor
-    assert 120.0 <= e2 <= 150.0  # the paper: "2 h+" on 3S2P
+    # 3S2P: twice the pack's usable energy at the heavier wing's own cruise power; the paper's "2 h+" a floor
+    p2 = rep["cruise_power_w_3s2p"]
+    assert 2 * 28.4 / p2 * 60.0 <= e2 <= 2 * 36.2 / p2 * 60.0
+    assert e2 >= 120.0
     assert 1.7 <= e2 / e1 <= 2.1
 
 

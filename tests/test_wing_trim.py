@@ -95,17 +95,23 @@ def test_linear_model_predicts_spiral_divergence(wing, cruise):
     a = state_matrix(wing, cruise)
     x0 = np.zeros(8)
     x0[6] = math.radians(1.0)
-    # 30 s: the spiral doubles in 30 s (+0.023 /s), slower than the dutch roll's transient decays
-    pred = expm(a * 30.0) @ x0
+    # over the spiral's doubling time (13.4 s on the derived wing, 30 s on the Zagi-data wing it flew
+    # before), far longer than the dutch roll's transient takes to decay. Measured: the flown bank
+    # 1.58 deg against 1.60 predicted; the error grows with the bank (3 % at 2.3 deg after 21 s, 5 % at
+    # 3.4 deg after 30 s) as the motion leaves the trim the model is linear about.
+    spiral = {m.name: m for m in modes(a)}["spiral"].real
+    assert spiral > 0.0  # divergent, so the comparison is not between two decays to zero
+    horizon = math.log(2.0) / spiral
+    pred = expm(a * horizon) @ x0
     init = WingInit(airspeed_mps=11.0, alpha_rad=cruise.alpha_rad, beta_rad=cruise.beta_rad,
                     roll_rad=cruise.bank_rad + math.radians(1.0), elevator=cruise.elevator,
                     aileron=cruise.aileron, throttle=cruise.throttle, soc=0.5,
                     battery_current_a=cruise.battery_current_a)
     w = JSBSimWing(WingParams(), init, seed=0)
-    w.step(int(30.0 / w.dt_s))
+    w.step(int(round(horizon / w.dt_s)))
     dphi = w.state().roll_rad - cruise.bank_rad
     assert dphi == pytest.approx(pred[6], rel=0.05)
-    assert dphi > math.radians(1.3)  # it did diverge (1 deg -> 1.46): the comparison is not between two zeros
+    assert dphi > math.radians(1.3)  # it did diverge (1 deg -> 1.58): the comparison is not between two zeros
 
 
 def test_flown_cruise_draws_the_trimmed_power(cruise):
