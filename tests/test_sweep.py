@@ -239,3 +239,34 @@ def test_shipped_wing_family_study_is_5_scenarios_by_9_members_by_3_seeds():
                   "racetrack_damper": {("imav2017_racetrack", "tecs", 0.5)},
                   "racetrack_no_damper": {("imav2017_racetrack", "tecs", 0.0)},
                   "turbulence_light": {("turbulence_light", "tecs", 0.0)}}
+
+
+def test_family_bands_leave_a_failed_run_out_of_every_metric(tmp_path):
+    """experiments.apps.family_study's bands: a run that stopped (a ground strike) counts as run and failed,
+    never as converged, and none of its metrics enters a mean or a band (the energy it used up to the strike
+    would otherwise be the family's lowest). Two short kinematic runs per member; one row is marked failed,
+    with a phase-error band no run flies."""
+    from experiments.apps.family_study import bands_table, run_bands
+
+    doc = {"scenarios": {"short": {"base": str(CONFIGS / "imav2017.yaml"), "set": {"duration_s": 60.0}}},
+           "mode": "grid", "parameters": {"jsbsim.aircraft": ["wing15", "wing15_wl08"], "seed": [1, 2]}}
+    path = tmp_path / "family.yaml"
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    sw = load_sweep(path)
+    out = tmp_path / "out"
+    run_sweep(sw, out, workers=1)
+    failed = next(r for r in sw.runs if r.parameters == {"scenario": "short", "jsbsim.aircraft": "wing15_wl08", "seed": 2})
+    row_file = out / "runs" / failed.run_id / "row.json"
+    row = json.loads(row_file.read_text())
+    good = json.loads((out / "runs" / sw.runs[2].run_id / "row.json").read_text())  # wl08, seed 1
+    assert row["convergence_time_s"] is not None and good["convergence_time_s"] is not None
+    row.update(status="ground strike: aircraft 1 at t=50.00 s", phase_error_band_rad=99.0)
+    row_file.write_text(json.dumps(row))
+    res = run_bands(out, path)
+    wl08 = res["per_member"]["short"]["wing15_wl08"]
+    assert (wl08["runs"], wl08["converged"], wl08["failed"]) == (2, 1, {"2": row["status"]})
+    assert wl08["convergence_time_s"] == pytest.approx(good["convergence_time_s"])  # the ok run's alone
+    b = res["bands"]["short"]
+    assert (b["runs"], b["converged"], b["failed"], b["short"]) == (4, 3, 1, {"wing15_wl08": "1/2"})
+    assert b["phase_error_band_rad"]["high"] < 1.0  # not the failed run's 99
+    assert "wl08 1/2" in bands_table(res["bands"])

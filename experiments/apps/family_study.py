@@ -107,16 +107,19 @@ def run_bands(run_dir: Path, sweep_file: Path = SWEEP) -> dict:
         vals = {m: r.get(m) for m in RUN_METRICS if m != "bank_std_deg"}
         vals["bank_std_deg"] = bank_std_deg(folder)
         vals["ok"] = r.get("status") == "ok"
+        vals["status"] = r.get("status")
         vals["seed"] = run.parameters["seed"]
         cells.setdefault(key, []).append(vals)
     out: dict = {}
     for (scenario, member), runs in cells.items():
         mean = {}
+        ok = [v for v in runs if v["ok"]]  # a run that stopped (ground strike, ...) gives no metric: it failed
         for m in RUN_METRICS:
-            xs = [v[m] for v in runs if v[m] is not None and not (isinstance(v[m], float) and math.isnan(v[m]))]
+            xs = [v[m] for v in ok if v[m] is not None and not (isinstance(v[m], float) and math.isnan(v[m]))]
             mean[m] = float(np.mean(xs)) if xs else None
             mean[m + "_max"] = float(np.max(xs)) if xs else None
-        mean["runs"], mean["converged"] = len(runs), sum(v["ok"] and v["convergence_time_s"] is not None for v in runs)
+        mean["runs"], mean["converged"] = len(runs), sum(v["convergence_time_s"] is not None for v in ok)
+        mean["failed"] = {str(v["seed"]): v["status"] for v in runs if not v["ok"]}
         mean["seeds"] = sorted(v["seed"] for v in runs)
         out.setdefault(scenario, {})[member] = mean
     bands = {}
@@ -130,13 +133,17 @@ def run_bands(run_dir: Path, sweep_file: Path = SWEEP) -> dict:
                         "central": members.get("wing15", {}).get(m)}
         b["runs"] = sum(v["runs"] for v in members.values())
         b["converged"] = sum(v["converged"] for v in members.values())
+        b["failed"] = sum(len(v["failed"]) for v in members.values())
+        # the members where a seed did not converge (or failed): converged / runs
+        b["short"] = {k: f"{v['converged']}/{v['runs']}" for k, v in members.items() if v["converged"] < v["runs"]}
         bands[scenario] = b
     return {"per_member": out, "bands": bands}
 
 
 def bands_table(bands: dict) -> str:
-    lines = ["| scenario | runs (converged) | convergence (s): central, band [member] | bank std (deg) | "
-             "phase-error band (rad) | energy (Wh) |", "|---|---|---|---|---|---|"]
+    lines = ["| scenario | runs (converged, failed) | members not converged in every seed | "
+             "convergence (s): central, band [member] | bank std (deg) | phase-error band (rad) | energy (Wh) |",
+             "|---|---|---|---|---|---|---|"]
 
     def cell(b, m, fmt):
         if m not in b:
@@ -147,7 +154,9 @@ def bands_table(bands: dict) -> str:
                 f"{format(x['high'], fmt)} [{x['high_member'].removeprefix('wing15_') or 'central'}]")
 
     for scenario, b in bands.items():
-        lines.append(f"| {scenario} | {b['runs']} ({b['converged']}) | {cell(b, 'convergence_time_s', '.1f')} | "
+        short = ", ".join(f"{k.removeprefix('wing15_') or 'central'} {v}" for k, v in b["short"].items()) or "none"
+        lines.append(f"| {scenario} | {b['runs']} ({b['converged']}, {b['failed']}) | {short} | "
+                     f"{cell(b, 'convergence_time_s', '.1f')} | "
                      f"{cell(b, 'bank_std_deg', '.2f')} | {cell(b, 'phase_error_band_rad', '.3f')} | "
                      f"{cell(b, 'energy_used_wh', '.2f')} |")
     return "\n".join(lines)
