@@ -158,15 +158,16 @@ def test_imav2017_in_6dof_holds_altitude_and_airspeed_and_converges(tmp_path, ve
     assert s["max_airspeed_error_mps"] <= 1.0
     assert s["final_phase_error_max_rad"] <= 0.05
     assert not s["left_area"]
-    # energy per aircraft: measured over seeds 2017 / 1 / 2 x the three aircraft (this release), TECS
-    # 1.128-1.135 Wh (mean 1.131, std 0.002), classic 1.144-1.151 Wh (mean 1.146, std 0.002): about 27 W
-    # for 150 s. Bound: the mean +-0.015 Wh (7 std; 1.3 % of the energy), each vertical its own
+    # energy per aircraft: measured on issue 18's corrected wing, seed 2017 x the three aircraft and the
+    # family study's seeds 1 / 2 (fleet means): TECS 1.101-1.104 Wh (mean 1.103), classic 1.115-1.119 Wh
+    # (mean 1.117): about 26.5 W for 150 s (before issue 18: 1.131 and 1.146). Bound: the mean +-0.015 Wh
+    # (as before; 1.4 % of the energy), each vertical its own
     lo, hi = ENERGY_WH_BOUNDS[vertical]
     assert all(lo < e < hi for e in s["energy_used_wh"].values()), s["energy_used_wh"]
     assert (out / "plots" / "sixdof.png").stat().st_size > 0
 
 
-ENERGY_WH_BOUNDS = {"tecs": (1.131 - 0.015, 1.131 + 0.015), "classic": (1.146 - 0.015, 1.146 + 0.015)}
+ENERGY_WH_BOUNDS = {"tecs": (1.103 - 0.015, 1.103 + 0.015), "classic": (1.117 - 0.015, 1.117 + 0.015)}
 
 
 def test_autopilot_config_defaults_are_the_design_defaults():
@@ -272,13 +273,15 @@ def test_yaw_damper_damps_the_dutch_roll_as_its_linear_design_says():
     c = coefficients_from_linear_model(A, B, 11.0, tp.pitch_rad, tp.elevator, tp.throttle, tp.alpha_rad)
     g = design_gains(c, t)
     kr_opt, z_opt, z0 = yaw_damper_optimum(c, g.roll_kp, g.roll_kd, t)
-    assert 0.0 < kr_opt < 3.0 and z_opt > 1.5 * z0  # an interior optimum, and it is worth having
+    # an interior optimum that damps better than no damper; how much better depends on the wing's guessed
+    # winglets (0.210 -> 0.314 on the derived wing; README "The wing's unknowns" gives the family's band)
+    assert 0.0 < kr_opt < 3.0 and z_opt > z0
     assert g.roll_kr == pytest.approx(t.yaw_damper_fraction * kr_opt)
     zetas = {}
-    for kr in (0.0, g.roll_kr):
+    for kr in (0.0, g.roll_kr):  # without, and as flown (half the optimum)
         x = closed_loop_bank_step(A, B, replace(g, roll_kr=kr), math.radians(10.0), 1 / 60, 600, states=True)
         flown = _log_decrement_zeta(x[:, 1])  # v: the sideslip
         designed = dutch_roll_damping(lateral_closed_loop(c, g.roll_kp, g.roll_kd, kr, t))
         assert flown == pytest.approx(designed, rel=0.2)
         zetas[kr] = flown
-    assert zetas[g.roll_kr] > 1.4 * zetas[0.0]
+    assert zetas[g.roll_kr] > 1.4 * zetas[0.0]  # the half-optimum damper as flown: worth having
