@@ -2,6 +2,7 @@
 names of misspelt keys, runs without a graph, big-fleet rates and plots."""
 
 import json
+import shutil
 import signal
 import subprocess
 import sys
@@ -41,26 +42,33 @@ def test_summary_timing_adds_up(tmp_path):
 
 
 def test_sigint_keeps_the_log_and_an_interrupted_summary(tmp_path):
-    out = tmp_path / "o"
-    p = subprocess.Popen([sys.executable, "-m", "experiments.apps.cli", "run", str(CONFIGS / "imav2017.yaml"), "--out", str(out),
-                          "--set", "duration_s=20000", "--set", "log_dt_s=1.0"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                         # as from a terminal: a test runner started in the background (`cmd &` in a script)
-                         # inherits SIGINT ignored, and Python then installs no KeyboardInterrupt handler
-                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.monotonic() + 60
-    # config.yaml is written just before the loop, in the run folder built aside (a hidden sibling)
-    while not list(tmp_path.glob(".o.*.part/config.yaml")) and time.monotonic() < deadline:
-        time.sleep(0.05)
-    time.sleep(1.5)
-    p.send_signal(signal.SIGINT)
-    _, err = p.communicate(timeout=60)
-    assert p.returncode == 130, err
-    assert len(err.strip().splitlines()) == 1 and "interrupted" in err
-    s = json.loads((out / "summary.json").read_text())
-    assert s["status"] == "interrupted"
-    ds = read_dataset(out / "timeseries.nc")
-    assert ds.attrs["status"] == "interrupted"
+    # 1.5 s into the loop an idle machine has flown a few hundred seconds; a loaded one may not have reached
+    # the 10 s the log must hold, so the interrupt is tried again later (a fresh run each time)
+    for wait_s in (1.5, 5.0, 15.0):
+        shutil.rmtree(tmp_path, ignore_errors=True)
+        tmp_path.mkdir()
+        out = tmp_path / "o"
+        p = subprocess.Popen([sys.executable, "-m", "experiments.apps.cli", "run", str(CONFIGS / "imav2017.yaml"),
+                              "--out", str(out), "--set", "duration_s=20000", "--set", "log_dt_s=1.0"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                             # as from a terminal: a test runner started in the background (`cmd &` in a script)
+                             # inherits SIGINT ignored, and Python then installs no KeyboardInterrupt handler
+                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+        deadline = time.monotonic() + 60
+        # config.yaml is written just before the loop, in the run folder built aside (a hidden sibling)
+        while not list(tmp_path.glob(".o.*.part/config.yaml")) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(wait_s)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=60)
+        assert p.returncode == 130, err
+        assert len(err.strip().splitlines()) == 1 and "interrupted" in err
+        s = json.loads((out / "summary.json").read_text())
+        assert s["status"] == "interrupted"
+        ds = read_dataset(out / "timeseries.nc")
+        assert ds.attrs["status"] == "interrupted"
+        if float(ds.time[-1]) > 10.0:
+            break
     # the log so far: whole rows, every sample finite, up to the time the summary reports
     assert 10.0 < float(ds.time[-1]) < 20000.0 and float(ds.time[-1]) == s["duration_s"]
     assert np.all(np.isfinite(ds.east_m.values)) and np.all(np.isfinite(ds.edge_error_rad.values))
