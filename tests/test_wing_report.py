@@ -12,7 +12,8 @@ from .test_wing_flight import _banked_lift_radius
 
 MODEL = "wing15"
 
-pytestmark = pytest.mark.slow
+# the report fixture (about a minute of trims) is built once, on one worker
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("aircraft_report")]
 
 
 @pytest.fixture(scope="module")
