@@ -4,8 +4,9 @@
    client connected and reading, MAVLink at 10 Hz to a listener) over the same run without them, in
    paired repeats taken in one run (the order within a pair alternates); median and range of the
    ratio. Two runs: a 100-aircraft kinematic fleet (the chain of bench_kinematic.py) and imav2017's
-   three wings in 6-DOF (model=jsbsim). The client and the listener are processes of their own that
-   read everything sent and throw it away (a viewer's own drawing is not the simulator's cost), in
+   three wings in 6-DOF (model=jsbsim, its own 150 s: the outputs' opening and closing, about 40 ms
+   together, are 8 % of a 30 s run and 2 % of this one). The client and the listener are processes of
+   their own that read everything sent and throw it away (a viewer's own drawing is not the simulator's cost), in
    sessions of their own as programs started apart from the simulator are; they say what they got,
    so a stream that lost frames shows. Also printed: the CPU of the simulating process and of the
    output process, and the wall time the run's own process spends in the live observer (what the
@@ -242,14 +243,15 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="30 s kinematic and 25 s 6-DOF runs, 20 s of pacing")
     ap.add_argument("--repeats", type=int, default=5, help="paired repeats per case")
     ap.add_argument("--aircraft", type=int, default=100)
-    ap.add_argument("--sixdof-s", type=float, default=None, help="simulated seconds of the 6-DOF run (default 30)")
+    ap.add_argument("--sixdof-s", type=float, default=None,
+                    help="simulated seconds of the 6-DOF run (default 150, imav2017's own)")
     ap.add_argument("--no-pace", action="store_true", help="skip the pacing check")
     ap.add_argument("--only", choices=("kinematic", "sixdof", "pace"), default=None)
     ap.add_argument("--in-process", action="store_true", help="run the outputs in the simulation's process")
     args = ap.parse_args()
     process = False if args.in_process else None
     kin_s = 30.0 if args.quick else 150.0
-    six_s = args.sixdof_s if args.sixdof_s is not None else (25.0 if args.quick else 30.0)
+    six_s = args.sixdof_s if args.sixdof_s is not None else (25.0 if args.quick else 150.0)
     w = Watchers()
     try:
         if args.only in (None, "kinematic"):
