@@ -75,6 +75,9 @@ def steady_reference_s(cfg: Config) -> float:
     return t_ref
 
 
+_NONE_DUE = np.zeros(0, dtype=np.int64)  # what TaskClock.due returns when no task is due (never written to)
+
+
 class TaskClock:
     """When each node's periodic task fires, in integer ticks: task m of node k at the first tick at or
     after engage + (offset_k + m period) / (1 + drift_k)."""
@@ -92,16 +95,20 @@ class TaskClock:
         self.drift = np.array(drift)
         self.count = np.zeros(len(off), dtype=np.int64)
         self.next_tick = self.tick_of(np.arange(len(off)), self.count)
+        self._soonest = int(self.next_tick.min()) if len(off) else 0  # no task is due before this tick
 
     def tick_of(self, k, m) -> np.ndarray:
         local = (self.offset_ticks[k] + np.asarray(m) * self.per) / (1.0 + self.drift[k])
         return self.engage_tick + np.ceil(local - 1e-6).astype(np.int64)
 
     def due(self, tick: int) -> np.ndarray:
+        if tick < self._soonest:  # most ticks: a 2 Hz task at 60 Hz fires on one tick in 30
+            return _NONE_DUE
         k = np.flatnonzero(self.next_tick <= tick)
         if k.size:
             self.count[k] += 1
             self.next_tick[k] = self.tick_of(k, self.count[k])
+            self._soonest = int(self.next_tick.min())
         return k
 
     def ticks(self, k: int, last_tick: int) -> np.ndarray:
@@ -180,7 +187,7 @@ class DistributedFormation:
         self.engage_tick = _engage_tick(cfg)
         self.every = cfg.ticks(f.period_s)
         self.center = cfg.trajectory.center_en_m
-        R = cfg.trajectory.reference_radius_m
+        R = self._R = cfg.trajectory.reference_radius_m  # the config does not change: once, not per tick
         neighbours = self._neighbours(cfg)
         self.paparazzi = self.law.node == "paparazzi"
         self._registrations: dict[int, list[RegTable]] = {}
@@ -304,7 +311,7 @@ class DistributedFormation:
             self.nodes[self.index[msg.dst]].receive(msg, t)
         if not self.cfg.formation.enabled or tick < self.engage_tick:
             return
-        gps, R = self.gps, self.cfg.trajectory.reference_radius_m
+        gps, R = self.gps, self._R
         for k in self.clock.due(tick).tolist():
             node = self.nodes[k]
             if self.away[k]:
