@@ -274,7 +274,8 @@ def test_yaw_damper_damps_the_dutch_roll_as_its_linear_design_says():
     g = design_gains(c, t)
     kr_opt, z_opt, z0 = yaw_damper_optimum(c, g.roll_kp, g.roll_kd, t)
     # an interior optimum that damps better than no damper; how much better depends on the wing's guessed
-    # winglets (0.210 -> 0.314 on the derived wing; README "The wing's unknowns" gives the family's band)
+    # winglets (0.210 -> 0.314 on the derived wing; whether the damper is needed over the family: README,
+    # "The wing's unknowns")
     assert 0.0 < kr_opt < 3.0 and z_opt > z0
     assert g.roll_kr == pytest.approx(t.yaw_damper_fraction * kr_opt)
     zetas = {}

@@ -23,7 +23,7 @@ import yaml
 from experiments.analysis.outputs import OutputError, read_dataset, remove_stale, staged_dir, write_text
 from experiments.apps.cli import main
 
-from .conftest import CONFIGS
+from .conftest import CONFIGS, signal_long_run
 
 IMAV = CONFIGS / "imav2017.yaml"
 SHORT = ["--set", "duration_s=20", "--quiet"]
@@ -351,15 +351,8 @@ def test_sigterm_keeps_the_log_like_ctrl_c_with_its_own_status(tmp_path):
     # the signal must reach the run's loop: on a loaded machine set-up can outlast a fixed wait, and a
     # SIGTERM there is the "before the loop" case (previous untouched), so wait longer and try again
     for wait_s in (1.5, 5.0, 15.0):
-        out = tmp_path / "o"
-        p = _popen("run", IMAV, "--out", out, "--set", "duration_s=20000", "--set", "log_dt_s=1.0")
-        deadline = time.monotonic() + 60
-        while not list(tmp_path.glob(".o.*.part/config.yaml")) and time.monotonic() < deadline:
-            time.sleep(0.05)
-        time.sleep(wait_s)
-        p.send_signal(signal.SIGTERM)
-        _, err = p.communicate(timeout=60)
-        assert p.returncode == 143, err
+        code, err, out = signal_long_run(tmp_path, signal.SIGTERM, wait_s)
+        assert code == 143, err
         if "terminated at t=" in err:
             break
         assert _one_line(err) == "dcfsim: terminated" and not out.exists()  # before the loop: nothing kept

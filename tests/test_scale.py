@@ -13,7 +13,7 @@ import pytest
 
 from experiments.analysis.outputs import read_dataset
 
-from .conftest import CONFIGS
+from .conftest import CONFIGS, signal_long_run
 
 
 def _cli(*args, timeout=120):
@@ -47,21 +47,8 @@ def test_sigint_keeps_the_log_and_an_interrupted_summary(tmp_path):
     for wait_s in (1.5, 5.0, 15.0):
         shutil.rmtree(tmp_path, ignore_errors=True)
         tmp_path.mkdir()
-        out = tmp_path / "o"
-        p = subprocess.Popen([sys.executable, "-m", "experiments.apps.cli", "run", str(CONFIGS / "imav2017.yaml"),
-                              "--out", str(out), "--set", "duration_s=20000", "--set", "log_dt_s=1.0"],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                             # as from a terminal: a test runner started in the background (`cmd &` in a script)
-                             # inherits SIGINT ignored, and Python then installs no KeyboardInterrupt handler
-                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-        deadline = time.monotonic() + 60
-        # config.yaml is written just before the loop, in the run folder built aside (a hidden sibling)
-        while not list(tmp_path.glob(".o.*.part/config.yaml")) and time.monotonic() < deadline:
-            time.sleep(0.05)
-        time.sleep(wait_s)
-        p.send_signal(signal.SIGINT)
-        _, err = p.communicate(timeout=60)
-        assert p.returncode == 130, err
+        code, err, out = signal_long_run(tmp_path, signal.SIGINT, wait_s)
+        assert code == 130, err
         assert len(err.strip().splitlines()) == 1 and "interrupted" in err
         s = json.loads((out / "summary.json").read_text())
         assert s["status"] == "interrupted"
