@@ -11,6 +11,14 @@ ticks) and with some Python and NumPy work between ticks (1 MiB summed, 3000 flo
 ``run()`` calls are inside the clock both times, so the difference is JSBSim's own slowdown when the
 caches hold something else between its steps, as they do in the closed loop.
 
+Then the budget: the closed loop's own elevon and throttle commands replayed into fresh wings through
+``WingFleet.fly_rows`` (the same flight: JSBSim is deterministic), first with nothing between ticks (the
+floor: what the loop would cost if everything but the wings were free), then with growing pure-Python
+work between ticks. It prints the ratio to the bare ``run()`` against the work per aircraft-step, and the
+closed loop's own work outside ``fly_rows`` beside it, so what a ratio of 2 leaves for the rest of the
+tick can be read off. Last, the vehicle alone: the same loop with the GPS, the formation, the guidance
+and the log switched off (a cost figure only: it flies another flight), against the bare ``run()``.
+
     python bench/bench_sixdof_parts.py [--duration 60] [--config experiments/configs/imav2017.yaml]
 """
 
@@ -30,7 +38,8 @@ PARTS = ("sense + faults", "GPS", "formation", "guidance", "log + failure checks
          "FDM steps + property I/O", "rows -> fleet arrays")
 
 
-def timed_loop(run) -> tuple[dict[str, float], float]:
+def timed_loop(run, sent: list | None = None) -> tuple[dict[str, float], float]:
+    """The runner's loop with a clock around each block; sent: gets each tick's (left, right, throttle)."""
     vehicles, formation, gps, guidance, recorder = run.vehicles, run.formation, run.gps, run.guidance, run.recorder
     v = vehicles
     if not v._rows:
@@ -68,6 +77,8 @@ def timed_loop(run) -> tuple[dict[str, float], float]:
         alts, speeds = run.alt_sp_m.tolist(), run.airspeed_sp_mps.tolist()
         cmds = v.autopilot.update_rows(v.dt_s, banks, alts, speeds, v.sensors.sense_rows(v._states))
         _, _, throttle, left, right = zip(*cmds)
+        if sent is not None:
+            sent.append((left, right, throttle))
         s1 = pc()
         states = v.fleet.fly_rows(left, right, throttle, v.substeps)
         s2 = pc()
@@ -99,6 +110,35 @@ def bare_us(runs, substeps: int, ticks: int, touch: bool) -> float:
     return total / (ticks * substeps * len(runs)) * 1e6
 
 
+def _work(n: int) -> float:
+    """Pure Python float work between ticks, about 30-60 ns an iteration (the budget experiment's load)."""
+    acc = 0.0
+    for i in range(n):
+        acc += i * 1.5
+    return acc
+
+
+def replay_us(cfg, sent, substeps: int, work: int) -> tuple[float, float]:
+    """The closed loop's own commands replayed into fresh wings through ``WingFleet.fly_rows`` (the same
+    flight, bit for bit: JSBSim is deterministic), with ``_work(work)`` between ticks and nothing else:
+    -> (us per aircraft-step of the whole replay, of which the work)."""
+    from experiments.simulation.vehicles import SixDofVehicles
+
+    fly = SixDofVehicles(cfg).fleet.fly_rows
+    n = len(sent[0][0])
+    pc = time.perf_counter
+    w = 0.0
+    t0 = pc()
+    for left, right, throttle in sent:
+        fly(left, right, throttle, substeps)
+        a = pc()
+        _work(work)
+        w += pc() - a
+    total = pc() - t0
+    steps = len(sent) * substeps * n
+    return total / steps * 1e6, w / steps * 1e6
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=60.0)
@@ -107,7 +147,8 @@ def main() -> None:
     cfg = load_config(args.config, ["model=jsbsim", f"duration_s={args.duration:g}"])
     simulate(cfg.model_copy(update={"duration_s": 2.0}))  # warm: the design cache, imports
     run = build_run(cfg)
-    parts, loop_s = timed_loop(run)
+    sent: list = []
+    parts, loop_s = timed_loop(run, sent)
     ref = simulate(cfg).dataset
     same = all(np.array_equal(run.recorder.logs[name][:run.recorder.rows], ref[name].values, equal_nan=True)
                for name in ("east_m", "north_m", "up_m", "bank_rad", "bank_cmd_rad", "throttle"))
@@ -126,6 +167,36 @@ def main() -> None:
     for _ in range(3):
         a, b = bare_us(runs, v.substeps, 600, touch=False), bare_us(runs, v.substeps, 600, touch=True)
         print(f"  alone {a:.2f}, with work between ticks {b:.2f}: x{b / a:.2f}")
+    # the budget: the loop with everything but the wings' fly_rows taken away (its commands replayed),
+    # then with growing Python work between ticks in its place; each row's ratio is to a bare run() taken
+    # just before it. The first row is the floor of the ratio; the row where the ratio crosses 2 gives
+    # the Python work per tick the closed loop may spend and still meet issue 21's target.
+    print("budget: the closed loop's commands replayed through fly_rows, Python work between ticks "
+          "(us per aircraft-step):")
+    nonwing = (loop_s - parts["FDM steps + property I/O"]) / steps * 1e6
+    for work in (0, 100, 300, 1000, 3000):
+        b = bare_us(runs, v.substeps, 600, touch=False)
+        tot, w = replay_us(cfg, sent, v.substeps, work)
+        print(f"  work {w:6.2f}: replay {tot:6.2f}, ratio {tot / b:.2f} to bare {b:.2f} "
+              f"(fly_rows in it {tot - w:.2f}, {(tot - w) / b:.2f}x bare)")
+    print(f"  the closed loop's own work outside fly_rows: {nonwing:.2f} us per aircraft-step")
+    # the vehicle alone: the same loop with the GPS, the formation, the guidance and the log switched off
+    # (the bank command stays 0, so this flies another flight: a cost figure only, no result), each ratio
+    # to a bare run() taken just after it: what the autopilot, sensors and the wings' I/O cost by themselves
+    print("the vehicle alone (sensors, autopilot, FDM steps, rows; no GPS, formation, guidance or log), 2 runs:")
+    for _ in range(2):
+        alone = build_run(cfg)
+        alone.use_gps = False
+        alone.formation.update = lambda k, st: None
+        alone.is_guidance[:] = False
+        alone.recorder.record = lambda *a, **k: None
+        alone.vehicles.extras = dict
+        alone.vehicles.failure = lambda: None
+        p_alone, s_alone = timed_loop(alone)
+        b = bare_us([w._fdm.run for w in alone.vehicles.wings], v.substeps, 600, touch=False)
+        fr = p_alone["FDM steps + property I/O"] / steps * 1e6
+        print(f"  loop {s_alone / steps * 1e6:.2f} us per aircraft-step, ratio {s_alone / steps * 1e6 / b:.2f} to bare "
+              f"{b:.2f} (fly_rows in it {fr:.2f}, {fr / b:.2f}x bare)")
 
 
 if __name__ == "__main__":

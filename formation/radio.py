@@ -137,6 +137,11 @@ class Radio:
         self._seq += 1
         heapq.heappush(self._queue, (due, self._seq, msg))
 
+    def due(self, tick: int) -> bool:
+        """Whether some message is due by this tick (``deliver`` would return one)."""
+        q = self._queue
+        return bool(q) and q[0][0] <= tick
+
     def deliver(self, tick: int) -> list[Message]:
         """Messages due by this tick, in the order they were sent among equal due ticks."""
         out = []

@@ -95,20 +95,20 @@ class TaskClock:
         self.drift = np.array(drift)
         self.count = np.zeros(len(off), dtype=np.int64)
         self.next_tick = self.tick_of(np.arange(len(off)), self.count)
-        self._soonest = int(self.next_tick.min()) if len(off) else 0  # no task is due before this tick
+        self.soonest = int(self.next_tick.min()) if len(off) else 0  # no task is due before this tick
 
     def tick_of(self, k, m) -> np.ndarray:
         local = (self.offset_ticks[k] + np.asarray(m) * self.per) / (1.0 + self.drift[k])
         return self.engage_tick + np.ceil(local - 1e-6).astype(np.int64)
 
     def due(self, tick: int) -> np.ndarray:
-        if tick < self._soonest:  # most ticks: a 2 Hz task at 60 Hz fires on one tick in 30
+        if tick < self.soonest:  # most ticks: a 2 Hz task at 60 Hz fires on one tick in 30
             return _NONE_DUE
         k = np.flatnonzero(self.next_tick <= tick)
         if k.size:
             self.count[k] += 1
             self.next_tick[k] = self.tick_of(k, self.count[k])
-            self._soonest = int(self.next_tick.min())
+            self.soonest = int(self.next_tick.min())
         return k
 
     def ticks(self, k: int, last_tick: int) -> np.ndarray:
@@ -226,6 +226,8 @@ class DistributedFormation:
         self._events = self._schedule(cfg)
         self.virtual = None  # the guidance's VirtualCoordinates (parametric field), set by the runner
         self._on_w = on_w(self.law)
+        self._dt = cfg.step_s  # the config does not change: read once, not per tick
+        self._enabled = f.enabled
 
     def _node_settings(self, cfg: Config) -> NodeSettings:
         f, curve = cfg.formation, cfg.trajectory.curve()
@@ -304,12 +306,16 @@ class DistributedFormation:
 
     def update(self, tick: int, st) -> None:
         self._state = st
-        t = tick * self.cfg.step_s
-        for reg in self._registrations.get(tick, ()):  # the ground station's uplink (not the aircraft radio)
-            self.nodes[self.index[reg.ac_id]].register(reg)
-        for msg in self.radio.deliver(tick):
-            self.nodes[self.index[msg.dst]].receive(msg, t)
-        if not self.cfg.formation.enabled or tick < self.engage_tick:
+        t = tick * self._dt
+        regs = self._registrations.get(tick)
+        if regs:  # the ground station's uplink (not the aircraft radio)
+            for reg in regs:
+                self.nodes[self.index[reg.ac_id]].register(reg)
+        if self.radio.due(tick):
+            for msg in self.radio.deliver(tick):
+                self.nodes[self.index[msg.dst]].receive(msg, t)
+        # most ticks end here: no task is due before the clock's soonest (a 2 Hz task at 60 Hz fires one tick in 30)
+        if not self._enabled or tick < self.engage_tick or tick < self.clock.soonest:
             return
         gps, R = self.gps, self._R
         for k in self.clock.due(tick).tolist():
