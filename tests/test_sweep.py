@@ -241,6 +241,19 @@ def test_shipped_wing_family_study_is_5_scenarios_by_9_members_by_3_seeds():
                   "turbulence_light": {("turbulence_light", "tecs", 0.0)}}
 
 
+def test_shipped_wing_family_kd_sweep_pairs_each_6dof_run_with_a_kinematic_one():
+    """wing_family_kd.yaml (README, "The wing's unknowns"): the two broken members at four guidance gains,
+    every 6-DOF run beside a kinematic run of the same gain and seed."""
+    sw = load_sweep(REPO / "experiments" / "sweeps" / "wing_family_kd.yaml")
+    cfgs = [yaml.safe_load(r.config_yaml) for r in sw.runs]
+    runs = {(c["model"], c["jsbsim"]["aircraft"], c["guidance"]["kd"], c["seed"]) for c in cfgs}
+    assert len(sw.runs) == len(runs) == 2 * 2 * 4 * 3
+    six = {k[1:] for k in runs if k[0] == "jsbsim"}
+    assert six == {k[1:] for k in runs if k[0] == "kinematic"}
+    assert {k[0] for k in six} == {"wing15_wl08", "wing15_heavy"} and {k[1] for k in six} == {0.3, 0.4, 0.5, 0.6}
+    assert {c["name"] for c in cfgs} == {"imav2017"}
+
+
 def test_family_bands_leave_a_failed_run_out_of_every_metric(tmp_path):
     """experiments.apps.family_study's bands: a run that stopped (a ground strike) counts as run and failed,
     never as converged, and none of its metrics enters a mean or a band (the energy it used up to the strike
