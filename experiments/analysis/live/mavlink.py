@@ -29,7 +29,6 @@ import numpy as np
 from pymavlink.dialects.v10 import common as mav
 from pymavlink.generator.mavcrc import x25crc
 
-from experiments.analysis.export import enu_to_geodetic
 from experiments.analysis.live import meta as M
 from experiments.analysis.live.spec import MAVLINK_HOST, MAVLINK_PORT
 from experiments.runfile import reference_radius_m
@@ -53,8 +52,8 @@ class _AffineCrc:
     """The MAVLink checksum of fixed-length rows in two array operations. The CRC is affine over
     GF(2): crc(x) = crc(0) ^ XOR over byte positions j of L_j(x_j), L_j the linear contribution of
     byte value x_j at position j. One 256-entry table per position (built once from pymavlink's
-    own CRC) turns a fleet's checksums into a gather and an XOR reduction, instead of a loop over
-    bytes."""
+    own CRC, crc(0) folded into position 0's) turns a fleet's checksums into a gather and an XOR
+    reduction, instead of a loop over bytes."""
 
     def __init__(self, m: int, crc_extra: int):
         tail = bytes([crc_extra])
@@ -67,11 +66,13 @@ class _AffineCrc:
                 msg[j] = 1 << b
                 col = _x25(bytes(msg) + tail) ^ self.c0
                 table[j] ^= np.where((values >> b) & 1, col, 0).astype(np.uint16)
+        table[0] ^= np.uint16(self.c0)  # every checksum takes exactly one entry of position 0: crc(0) goes there
         self.flat = table.ravel()
-        self.offset = np.arange(m, dtype=np.intp) * 256
+        self.offset = (np.arange(m, dtype=np.intp) * 256)[:, None]
 
     def __call__(self, body: np.ndarray) -> np.ndarray:
-        return np.bitwise_xor.reduce(self.flat[body + self.offset], axis=1) ^ np.uint16(self.c0)
+        # gathered as (positions, systems): the XOR over positions is then m - 1 whole-row operations
+        return np.bitwise_xor.reduce(self.flat[body.T + self.offset], axis=0)
 
 
 def x25_rows(data: np.ndarray) -> np.ndarray:
@@ -137,6 +138,51 @@ class FleetPacker:
             views[k][...] = v
         ck[...] = self._crc(body)  # len .. payload; the CRC extra is in the map
         return f.copy()
+
+
+class FrameGroup:
+    """MAVLink 1 frames of several message types for the same systems, in one buffer that is reused:
+    every system's frame of the first type, then every system's of the second, and so on (the order
+    FleetPacker's batches would go in, byte for byte). The checksums of all of them are one gather,
+    one XOR reduction per type (reduceat) and one store per type; `blocks[k]` is type k's frames as
+    a structured array (fields: blocks[k]["p"][name]). seal() fills sequence numbers and checksums
+    and returns the bytes as (memoryview, frame size) parts, valid until the next seal()."""
+
+    def __init__(self, packers: list[FleetPacker], sysid: np.ndarray):
+        n = len(sysid)
+        self.n = n
+        self.buf = np.zeros(n * sum(p.size for p in packers), dtype=np.uint8)
+        self.blocks, self._seq, self._ck, self.parts = [], [], [], []
+        sel, off, tables, starts = [], [], [], []
+        pos = row = base = 0
+        for p in packers:
+            f = self.buf[pos:pos + n * p.size].view(p.frame)
+            f["stx"], f["len"], f["sys"], f["comp"], f["msgid"] = STX_V1, p.plen, sysid, COMPONENT_ID, p.cls.id
+            self.blocks.append(f)
+            self._seq.append(f["seq"])
+            self._ck.append(f["ck"])
+            self.parts.append((memoryview(self.buf[pos:pos + n * p.size]), p.size))
+            m = 5 + p.plen  # len .. payload of each frame; the CRC extra is in the tables
+            sel.append(pos + 1 + np.arange(m)[:, None] + (np.arange(n) * p.size)[None, :])
+            off.append(base + p._crc.offset)
+            tables.append(p._crc.flat)
+            starts.append(row)
+            pos, row, base = pos + n * p.size, row + m, base + m * 256
+        self._sel = np.concatenate(sel)  # (bytes checksummed, n): where each one is in buf
+        self._off = np.concatenate(off)  # (bytes checksummed, 1): its position's table
+        self._table = np.concatenate(tables)
+        self._starts = np.asarray(starts, dtype=np.intp)
+        self._idx = np.empty(self._sel.shape, dtype=np.intp)
+
+    def seal(self, seq: np.ndarray) -> list:
+        """Sequence numbers seq, seq + 1, ... (uint8, wrapping) by type; then the checksums."""
+        for k, s in enumerate(self._seq):
+            s[...] = seq + np.uint8(k)
+        np.add(self.buf[self._sel], self._off, out=self._idx)
+        crc = np.bitwise_xor.reduceat(self._table[self._idx], self._starts, axis=0)
+        for k, ck in enumerate(self._ck):
+            ck[...] = crc[k]
+        return self.parts
 
 
 def _clip_int(x, lo, hi, dtype):
@@ -241,6 +287,16 @@ class MavlinkOutput:
         except OSError:
             self._connected = False
         self._all = np.arange(self.n)
+        self._pos_group = FrameGroup([self._p["GLOBAL_POSITION_INT"], self._p["ATTITUDE"], self._p["VFR_HUD"]],
+                                     self.sysid)
+        gpi, att, vfr = (b["p"] for b in self._pos_group.blocks)
+        self._gpi, self._att, self._vfr = gpi, att, vfr
+        # the integer fields of the three, rounded and clipped together: rows of _ints, bounds by row
+        self._ints = np.empty((10, self.n))
+        self._lo = np.array([-900000000, -1800000000, -2**31, -2**31, -32768, -32768, -32768, 0, 0, 0],
+                            dtype=float)[:, None]
+        self._hi = np.array([900000000, 1800000000, 2**31 - 1, 2**31 - 1, 32767, 32767, 32767, 35999, 359, 100],
+                            dtype=float)[:, None]
         self.datagram_bytes = LOOPBACK_DATAGRAM_BYTES if _is_loopback(self.addr[0]) else DATAGRAM_BYTES
 
     def _next_seq(self, rows) -> np.ndarray:
@@ -295,34 +351,47 @@ class MavlinkOutput:
         return (rows["up_m"] - up0) / dt, (rows["bank_rad"] - bank0) / dt, pr, -_wrap_pi(yaw - yaw0) / dt
 
     def _position(self, t_s, ms, rows):
-        all_ = self._all
-        lat, lon, alt = enu_to_geodetic(rows["east_m"], rows["north_m"], rows["up_m"], self.origin)
+        """GLOBAL_POSITION_INT, ATTITUDE and VFR_HUD of every aircraft (one FrameGroup): parts for _send."""
+        lat, lon, alt = M.geodetic(rows, self.origin)
         gs = rows["groundspeed_mps"]
         crs = rows["course_rad"]
         yaw_enu = rows.get("yaw_rad", rows["heading_rad"])
         yaw_ned = _wrap_pi(0.5 * math.pi - yaw_enu)
         hdg_deg = np.mod(np.degrees(yaw_ned), 360.0)
         climb, p_rate, q_rate, r_rate = self._rates(t_s, rows)
-        pitch = rows.get("pitch_rad", np.zeros(self.n))
-        out = [
-            self._batch("GLOBAL_POSITION_INT", all_, {
-                "time_boot_ms": ms, "lat": _clip_int(lat * 1e7, -900000000, 900000000, np.int32),
-                "lon": _clip_int(lon * 1e7, -1800000000, 1800000000, np.int32),
-                "alt": _clip_int(alt * 1e3, -2**31, 2**31 - 1, np.int32),
-                "relative_alt": _clip_int(rows["up_m"] * 1e3, -2**31, 2**31 - 1, np.int32),
-                "vx": _clip_int(gs * np.sin(crs) * 100.0, -32768, 32767, np.int16),
-                "vy": _clip_int(gs * np.cos(crs) * 100.0, -32768, 32767, np.int16),
-                "vz": _clip_int(-climb * 100.0, -32768, 32767, np.int16),
-                "hdg": _clip_int(hdg_deg * 100.0, 0, 35999, np.uint16)}),
-            self._batch("ATTITUDE", all_, {
-                "time_boot_ms": ms, "roll": rows["bank_rad"], "pitch": pitch, "yaw": yaw_ned,
-                "rollspeed": p_rate, "pitchspeed": q_rate, "yawspeed": r_rate}),
-            self._batch("VFR_HUD", all_, {
-                "airspeed": rows["airspeed_mps"], "groundspeed": gs, "alt": alt, "climb": climb,
-                "heading": _clip_int(hdg_deg, 0, 359, np.int16),
-                "throttle": _clip_int(rows["throttle"] * 100.0, 0, 100, np.uint16) if "throttle" in rows else 0}),
-        ]
-        return out
+        pitch = rows.get("pitch_rad")
+        v = self._ints  # the same values and roundings as _clip_int, field by field, in one pass
+        np.multiply(lat, 1e7, out=v[0])
+        np.multiply(lon, 1e7, out=v[1])
+        np.multiply(alt, 1e3, out=v[2])
+        np.multiply(rows["up_m"], 1e3, out=v[3])
+        np.multiply(gs * np.sin(crs), 100.0, out=v[4])
+        np.multiply(gs * np.cos(crs), 100.0, out=v[5])
+        np.multiply(-climb, 100.0, out=v[6])
+        np.multiply(hdg_deg, 100.0, out=v[7])
+        v[8] = hdg_deg
+        if "throttle" in rows:
+            np.multiply(rows["throttle"], 100.0, out=v[9])
+        else:
+            v[9] = 0.0
+        np.rint(v, out=v)
+        np.maximum(v, self._lo, out=v)
+        np.minimum(v, self._hi, out=v)
+        np.copyto(v, 0.0, where=v != v)
+        gpi, att, vfr = self._gpi, self._att, self._vfr
+        gpi["time_boot_ms"] = ms
+        for j, k in enumerate(("lat", "lon", "alt", "relative_alt", "vx", "vy", "vz", "hdg")):
+            gpi[k] = v[j]
+        att["time_boot_ms"] = ms
+        att["roll"] = rows["bank_rad"]
+        att["pitch"] = 0.0 if pitch is None else pitch
+        att["yaw"] = yaw_ned
+        att["rollspeed"], att["pitchspeed"], att["yawspeed"] = p_rate, q_rate, r_rate
+        vfr["airspeed"], vfr["groundspeed"], vfr["alt"], vfr["climb"] = rows["airspeed_mps"], gs, alt, climb
+        vfr["heading"], vfr["throttle"] = v[8], v[9]
+        parts = self._pos_group.seal(self._seq)
+        self._seq += np.uint8(3)  # uint8: wraps at 256 as MAVLink's sequence does
+        return parts
 
     def _battery(self, rows):
         all_ = self._all
@@ -349,12 +418,15 @@ class MavlinkOutput:
         ]
 
     def _send(self, batches) -> None:
-        """The frame's messages in as few datagrams as fit datagram_bytes, split between messages."""
+        """The frame's messages in as few datagrams as fit datagram_bytes, split between messages.
+        batches: frames as structured arrays, or (bytes, frame size) parts."""
         cur = self._pending
         for f in batches:
-            size = f.dtype.itemsize
-            data = memoryview(f.tobytes())
-            self.messages_sent += len(f)
+            if isinstance(f, tuple):
+                data, size = f
+            else:
+                data, size = memoryview(f.view(np.uint8)), f.dtype.itemsize
+            self.messages_sent += len(data) // size
             while data:
                 room = (self.datagram_bytes - len(cur)) // size * size
                 if room == 0:

@@ -11,9 +11,10 @@ from types import SimpleNamespace
 
 import yaml
 
-from experiments.analysis.export import origin_of
+from experiments.analysis.export import enu_to_geodetic, origin_of
 from experiments.analysis.metrics import curve_of
 
+GEODETIC = "_geodetic"  # a rows key: (origin, (lat, lon, alt)) worked out once for every output of a frame
 ROLE_COLOURS = {"tail": "Blue", "head": "Red", "relay": "Green", "free": "Grey"}
 
 
@@ -88,3 +89,12 @@ def neighbours(ids: list[int], edges: list[tuple[int, int]]) -> list[list[tuple[
         if b in index:
             out[index[b]].append((e, a, -1.0))
     return out
+
+
+def geodetic(rows: dict, origin: tuple[float, float, float]):
+    """(lat_deg, lon_deg, alt_m) of the frame's aircraft: rows[GEODETIC] when the caller put it there
+    for this origin (the output process does, once a frame for all its outputs), else converted here."""
+    g = rows.get(GEODETIC)
+    if g is not None and g[0] == origin:
+        return g[1]
+    return enu_to_geodetic(rows["east_m"], rows["north_m"], rows["up_m"], origin)

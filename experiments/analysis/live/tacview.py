@@ -147,7 +147,7 @@ class TacviewOutput:
 
     def _values(self, rows: dict[str, np.ndarray], edge_error_rad) -> np.ndarray:
         lat0, lon0, _ = self.origin
-        lat, lon, alt = enu_to_geodetic(rows["east_m"], rows["north_m"], rows["up_m"], self.origin)
+        lat, lon, alt = M.geodetic(rows, self.origin)
         pitch = rows.get("pitch_rad")
         yaw = rows.get("yaw_rad", rows.get("heading_rad"))
         base = np.empty((self.n, 7))
