@@ -3,11 +3,15 @@ overlap the simulation on another core.
 
 Owns the child's life and the two pipes between the processes. The child is forked when the outputs
 open (it inherits the outputs as they were built, opens them, and says whether that worked; an
-open error is raised again in the parent). Each frame the parent writes one message: a 4-float
-header (kind, payload size, t_s, the wall time of the handoff) and the row's values as float64 (a
-layout message with the variable names first, and again if they change). The child reads, calls
-each output's frame(), and when the pipe closes (the parent's close(), or the parent's death)
-closes the outputs and reports back their counters and how late frames went out.
+open error is raised again in the parent). Each frame the parent copies the row's values (float64)
+into the next slot of a ring of shared memory (an anonymous shared mapping made before the fork) and
+writes a 4-float message into the pipe: kind, slot, t_s, the wall time of the handoff (a layout
+message with the variable names and the ring's slots first, and again if they change). The child
+reads the message, copies the slot out and counts it as free (a counter in the ring's first bytes,
+which the parent waits on when the ring is full), calls each output's frame(), and when the pipe
+closes (the parent's close(), or the parent's death) closes the outputs and reports back their
+counters and how late frames went out. A frame larger than the ring goes through the pipe itself
+(kind, payload size, t_s, handoff, then the values).
 
 The child never outlives the parent: it exits on the pipe's end of file, it checks that its parent
 is still there while idle, it ignores Ctrl-C (the parent decides: close() drains, a second Ctrl-C
@@ -18,6 +22,7 @@ the child is dropped with one line and the run goes on; so does the run if the c
 from __future__ import annotations
 
 import atexit
+import mmap
 import os
 import pickle
 import select
@@ -28,11 +33,16 @@ import time
 
 import numpy as np
 
+from experiments.analysis.live import meta as M
+from experiments.analysis.export import enu_to_geodetic
 from experiments.analysis.live.pacing import LAG_ABS_S, LAG_REL
 
-_LAYOUT, _FRAME = 1.0, 2.0
-_HEADER = 4  # float64s: kind, payload size (floats or bytes), t_s, handoff wall time
+_LAYOUT, _FRAME, _SLOT = 1.0, 2.0, 3.0
+_HEADER = 4  # float64s: kind, payload size (floats or bytes) or slot, t_s, handoff wall time
 _PIPE_BYTES = 1 << 20  # the most frames the run may be ahead of the child (Linux; the kernel default elsewhere)
+RING_BYTES = 1 << 20  # the shared ring's frames: the most the run may be ahead of the child
+RING_SLOTS = 64  # at most this many frames in the ring
+_RING_WAIT_S = 0.0002  # how often a run that is a ring ahead of the child looks again
 POLL_S = 0.01  # at --speed 0 the child takes the frames in batches, this often
 HOLD_FRAMES = 16  # at most this many frames queued in the outputs before a send, when the run is ahead
 CLOSE_TIMEOUT_S = 30.0  # what close() waits for the child to drain and close before killing it
@@ -123,6 +133,9 @@ class ChildOutputs:
         self._r: int | None = None
         self._names = None
         self._broken = False
+        self._ring = None
+        self._put = 0  # frames put in the ring
+        self._slots = None
         self.stats: dict = {}
 
     # ---- parent ---------------------------------------------------------------------------------
@@ -140,6 +153,11 @@ class ChildOutputs:
                 f.flush()
             except (AttributeError, ValueError, OSError):
                 pass
+        # the ring: anonymous and shared, so the forked child sees the parent's writes (pages are only
+        # backed once touched); the first 8 bytes count the frames the child has taken out of it
+        ring = mmap.mmap(-1, RING_BYTES + 8)
+        self._ring = ring
+        self._taken = np.frombuffer(ring, dtype=np.int64, count=1)
         pid = os.fork()
         if pid == 0:  # the child: never returns into the parent's code
             code = 1
@@ -151,7 +169,7 @@ class ChildOutputs:
                         os.close(fd)
                     except OSError:
                         pass
-                code = _child(self.outputs, meta, r_data, w_back, self.speed, self._out)
+                code = _child(self.outputs, meta, r_data, w_back, self.speed, self._out, ring)
             except SystemExit:
                 code = 0
             except BaseException:  # noqa: BLE001 - the child reports and exits, whatever happened
@@ -198,9 +216,22 @@ class ChildOutputs:
         self._payload = self._buf[_HEADER:]
         self._order = names
         self._names = set(names)
-        lay = pickle.dumps((names, sizes, n_edges), protocol=pickle.HIGHEST_PROTOCOL)
+        # the ring's slots for this layout, once the child has taken every frame of the last one
+        self._wait_ring(0)
+        slots = min(RING_SLOTS, RING_BYTES // max(8 * total, 1)) if self._ring is not None else 0
+        self._slots = np.frombuffer(self._ring, dtype=float, count=slots * total, offset=8).reshape(slots, total) \
+            if slots else None
+        self._head = np.array([_SLOT, 0.0, 0.0, 0.0])
+        lay = pickle.dumps((names, sizes, n_edges, slots), protocol=pickle.HIGHEST_PROTOCOL)
         head = np.array([_LAYOUT, len(lay), 0.0, 0.0])
         _write_all(self._w, head.tobytes() + lay)
+
+    def _wait_ring(self, ahead: int) -> None:
+        """Until the child has taken all but `ahead` of the frames put in the ring (it counts them in
+        the ring's first bytes); the back pipe wakes this up if the child ends meanwhile."""
+        while self._put - int(self._taken[0]) > ahead:
+            if select.select([self._r], [], [], _RING_WAIT_S)[0]:  # the child ended (or spoke): the pipe tells
+                raise BrokenPipeError
 
     def frame(self, t_s: float, rows: dict, edge_error_rad) -> None:
         if self._broken or self._w is None:
@@ -208,6 +239,23 @@ class ChildOutputs:
         try:
             if self._names is None or rows.keys() != self._names:
                 self._layout(rows, edge_error_rad)
+            if self._slots is not None:
+                slots = self._slots
+                k = len(slots)
+                if self._put - int(self._taken[0]) >= k:
+                    self._wait_ring(k - 1)
+                slot = slots[self._put % k]
+                try:  # as below, straight into the ring's next slot
+                    np.concatenate([rows[key] for key in self._order] + [edge_error_rad], out=slot)
+                except ValueError:
+                    self._layout(rows, edge_error_rad)
+                    self.frame(t_s, rows, edge_error_rad)
+                    return
+                head = self._head
+                head[1], head[2], head[3] = self._put % k, t_s, time.perf_counter()
+                self._put += 1
+                _write_all(self._w, head)
+                return
             try:
                 # every row and the edge errors into the message in one call (a copy per variable cost
                 # 2-3x as much at 3 aircraft); a run's rows keep their lengths (the recorder's logs are
@@ -282,7 +330,7 @@ def _set_attrs(o, attrs: dict) -> None:
 
 
 # ---- child ----------------------------------------------------------------------------------------
-def _child(outputs, meta, r: int, w: int, speed: float, out) -> int:
+def _child(outputs, meta, r: int, w: int, speed: float, out, ring=None) -> int:
     ppid = os.getppid()
 
     def idle():
@@ -308,7 +356,12 @@ def _child(outputs, meta, r: int, w: int, speed: float, out) -> int:
     live = list(outputs)
     head = np.empty(_HEADER)
     head_view = memoryview(head).cast("B")
-    buf = rows = err_view = None
+    buf = rows = err_view = slots = None
+    taken = np.frombuffer(ring, dtype=np.int64, count=1) if ring is not None else None
+    try:
+        origin = M.origin(meta)
+    except Exception:  # noqa: BLE001 - then each output converts for itself
+        origin = None
     stats = {"frames": 0, "max_delay_s": 0.0, "first_sent": None, "last_sent": None, "first_t": None, "last_t": None}
     reported = False
     held = 0
@@ -345,16 +398,26 @@ def _child(outputs, meta, r: int, w: int, speed: float, out) -> int:
                 lay = _read_exact(r, size, idle=idle)
                 if lay is None:
                     break
-                names, sizes, n_edges = pickle.loads(bytes(lay))
-                buf = np.empty(sum(sizes) + n_edges)
+                names, sizes, n_edges, n_slots = pickle.loads(bytes(lay))
+                total = sum(sizes) + n_edges
+                buf = np.empty(total)
+                slots = np.frombuffer(ring, dtype=float, count=n_slots * total, offset=8).reshape(n_slots, total) \
+                    if n_slots else None
                 rows, j = {}, 0
                 for k, s in zip(names, sizes):
                     rows[k] = buf[j:j + s]
                     j += s
                 err_view = buf[j:j + n_edges]
+                # the outputs' common geodetic conversion, once a frame for all of them (meta.geodetic)
+                geo = origin is not None and all(k in rows for k in ("east_m", "north_m", "up_m"))
                 continue
-            if buf is None or size != buf.size or _read_exact(r, buf.nbytes, memoryview(buf).cast("B"), idle) is None:
+            if kind == _SLOT and slots is not None and 0 <= size < len(slots):
+                np.copyto(buf, slots[size])
+                taken[0] += 1  # the slot is the parent's again
+            elif buf is None or size != buf.size or _read_exact(r, buf.nbytes, memoryview(buf).cast("B"), idle) is None:
                 break
+            if geo and len(live) > 1:
+                rows[M.GEODETIC] = (origin, enu_to_geodetic(rows["east_m"], rows["north_m"], rows["up_m"], origin))
             t_s, handoff = float(head[2]), float(head[3])
             # more frames waiting (the run is ahead): queue this one and send several at once
             hold = held < HOLD_FRAMES and bool(select.select([r], [], [], 0.0)[0])
