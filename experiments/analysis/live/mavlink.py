@@ -75,6 +75,9 @@ class _AffineCrc:
         return np.bitwise_xor.reduce(self.flat[body.T + self.offset], axis=0)
 
 
+_CRC_MAPS: dict[tuple[int, int], _AffineCrc] = {}
+
+
 def x25_rows(data: np.ndarray) -> np.ndarray:
     """MAVLink checksum of each row of a (n, m) uint8 array, the last byte of each row being the
     message's CRC extra (for tests and one-offs; FleetPacker keeps its affine map)."""
@@ -110,7 +113,10 @@ class FleetPacker:
         self.frame = np.dtype([("stx", "u1"), ("len", "u1"), ("seq", "u1"), ("sys", "u1"), ("comp", "u1"),
                                ("msgid", "u1"), ("p", self.payload), ("ck", "<u2")])
         self.size = self.frame.itemsize
-        self._crc = _AffineCrc(5 + self.plen, cls.crc_extra)
+        key = (5 + self.plen, cls.crc_extra)
+        if key not in _CRC_MAPS:  # ~2 ms of pymavlink's CRC per message type: once a process
+            _CRC_MAPS[key] = _AffineCrc(*key)
+        self._crc = _CRC_MAPS[key]
         self._templates: dict[bytes, np.ndarray] = {}
 
     def _template(self, sysid: np.ndarray):

@@ -29,6 +29,7 @@ import select
 import signal
 import struct
 import sys
+import threading
 import time
 
 import numpy as np
@@ -46,6 +47,7 @@ _RING_WAIT_S = 0.0002  # how often a run that is a ring ahead of the child looks
 POLL_S = 0.01  # at --speed 0 the child takes the frames in batches, this often
 HOLD_FRAMES = 16  # at most this many frames queued in the outputs before a send, when the run is ahead
 CLOSE_TIMEOUT_S = 30.0  # what close() waits for the child to drain and close before killing it
+EXIT_TIMEOUT_S = 5.0  # a child that has closed and reported is given this long to exit before it is killed
 _open_fds: set[int] = set()  # parent-side pipe ends of every live child: a later child closes them
 
 
@@ -293,6 +295,10 @@ class ChildOutputs:
                 for o, attrs in zip(self.outputs, reply[1]):
                     _set_attrs(o, attrs)
                 self.stats = reply[2]
+                # the child has closed everything and is exiting: the run does not wait for the kernel
+                # to take down its copy of the run's memory (5-15 ms at 100 aircraft); a thread reaps it
+                pid, self.pid = self.pid, None
+                threading.Thread(target=_reap, args=(pid,), name="live-reap", daemon=True).start()
         finally:
             self._kill()
 
@@ -319,6 +325,20 @@ class ChildOutputs:
             pass
         except OSError:
             pass
+
+
+def _reap(pid: int) -> None:
+    """Wait for a child that said it closed to exit (killed after EXIT_TIMEOUT_S)."""
+    end = time.monotonic() + EXIT_TIMEOUT_S
+    try:
+        while time.monotonic() < end:
+            if os.waitpid(pid, os.WNOHANG) != (0, 0):
+                return
+            time.sleep(0.002)
+        os.kill(pid, signal.SIGKILL)
+        os.waitpid(pid, 0)
+    except OSError:  # reaped elsewhere, or gone
+        pass
 
 
 def _set_attrs(o, attrs: dict) -> None:
