@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import resource
 import socket
 import statistics
 import subprocess
@@ -189,13 +188,11 @@ def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None
         pair = {}
         for live in ((False, True) if k % 2 == 0 else (True, False)):
             obs = [_Timed(watchers.outputs(), speed=0, process=process)] if live else []
-            kids0 = resource.getrusage(resource.RUSAGE_CHILDREN)
             c0, t0 = time.process_time(), time.perf_counter()
             res = simulate(cfg, config_yaml=config_yaml, observers=obs)
             pair[live] = (time.perf_counter() - t0, res.loop_s, time.process_time() - c0)
             if live:
-                kids = resource.getrusage(resource.RUSAGE_CHILDREN)  # the output process, reaped by close()
-                child_cpu.append(kids.ru_utime + kids.ru_stime - kids0.ru_utime - kids0.ru_stime)
+                child_cpu.append(obs[0].stats.get("cpu_s", 0.0))  # the output process's own count, in its report
                 for part, v in obs[0].spent.items():
                     spent[part].append(v)
                 got = watchers.got()

@@ -123,7 +123,8 @@ class ChildOutputs:
     """Several LiveOutputs run in a forked child; frame() costs the parent one copy and one write.
 
     After close(): stats = {"frames", "max_delay_s" (handoff to sent, wall seconds), "first_sent",
-    "last_sent" (perf_counter wall times of the first and last frame sent), "first_t", "last_t"}, and
+    "last_sent" (perf_counter wall times of the first and last frame sent), "first_t", "last_t",
+    "cpu_s" (the child's user + system CPU from its fork to its report)}, and
     the parent's output objects carry the child's public counters (frames_sent, port, ...)."""
 
     def __init__(self, outputs, speed: float = 0.0, out=None) -> None:
@@ -472,6 +473,8 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring=None) -> int:
             if hasattr(o, "hold"):
                 o.hold = False
             _quiet_close(o)
+    cpu = os.times()
+    stats["cpu_s"] = cpu.user + cpu.system
     try:
         _send_msg(w, ("closed", [_public(o) for o in outputs], stats))
     except OSError:
