@@ -39,6 +39,87 @@ _FIRST_AIRCRAFT = 0x101  # Tacview ids are hexadecimal; 0 is the global object
 _FIRST_WAYPOINT = 0x10001
 
 
+_DIGIT_PAIRS = np.frombuffer(b"".join(b"%02d" % i for i in range(100)) + b".\0", dtype=np.uint16)  # 100: the point
+_INT_DIGITS = 6  # the fixed-point formatter's integer digits (larger numbers take the % template)
+FIXED_POINT_FROM = 200  # numbers in a frame from which FixedPointText is cheaper than the template (~25 aircraft)
+
+
+def _byte_mask(keep) -> np.uint64:
+    """8 bytes, 0xFF where kept, as one uint64 (an AND over a row's 8 columns)."""
+    return np.frombuffer(np.where(np.asarray(keep, dtype=bool), 0xFF, 0).astype(np.uint8).tobytes(), dtype=np.uint64)[0]
+
+
+# the kept bytes of a number's first 8 columns [sign, -, 6 integer digits], by sign and digit count
+_LEAD_MASKS = np.array([_byte_mask([neg, 0] + [0] * (_INT_DIGITS - nd) + [1] * nd)
+                        for neg in (0, 1) for nd in range(1, _INT_DIGITS + 1)], dtype=np.uint64)
+_MINUS = np.frombuffer(b"-" + bytes(7), dtype=np.uint64)[0]
+_THRESHOLDS = 10 ** np.arange(1, _INT_DIGITS, dtype=np.int64)  # 10 .. 10**5: one more digit at each
+
+
+class FixedPointText:
+    """A `%` template of fixed-point numbers only (`%.<p>f`, p <= 8), filled from an array by NumPy:
+    the same text as `template % tuple(values)` for finite values below 10**6 (Python formats one
+    float in ~0.25 us: ~900 of them make a 100-aircraft Tacview frame). Each number is rounded as
+    rint(|x| * 10**p), which can differ from `%`'s exact decimal rounding by one unit in the last
+    digit when x * 10**p falls within a rounding error of a half; the text is as precise.
+
+    Layout: one row of bytes per number: its preceding literal right-aligned in a multiple of 8
+    columns, then three 8-byte words [sign, -, 6 integer digits], [point, -, 6 decimals],
+    [2 decimals, - x 6]. The digits go in as pairs (uint16 columns from a 100-entry table); an AND
+    of each word with a byte mask (by sign and digit count for the first, by the number's decimals
+    for the others) turns what is not shown into NUL bytes, and the row bytes without the NULs are
+    the text."""
+
+    def __init__(self, template: str):
+        parts = re.split(r"%\.(\d)f", template)
+        if "%" in "".join(parts[0::2]).replace("%%", "") or "\0" in template:
+            raise ValueError("FixedPointText takes %.<p>f specifiers only, and no NUL")
+        literals = [x.replace("%%", "%").encode() for x in parts[0::2]]
+        prec = np.array([int(x) for x in parts[1::2]], dtype=np.int64)
+        if len(prec) and prec.max() > 8:
+            raise ValueError("at most 8 decimals")
+        n = len(prec)
+        self.tail = literals[-1]
+        w = -(-max((len(x) for x in literals[:-1]), default=0) // 8) * 8
+        self._chars = np.zeros((n, w + 24), dtype=np.uint8)
+        if n:
+            self._chars[:, :w] = np.frombuffer(b"".join(x.rjust(w, b"\0") for x in literals[:-1]),
+                                               dtype=np.uint8).reshape(n, w)
+        words = self._chars.view(np.uint64)
+        self._lead = words[:, w // 8]
+        self._frac = words[:, w // 8 + 1:w // 8 + 3]
+        by_prec = np.array([[_byte_mask([p > 0, 0] + [j < p for j in range(6)]), _byte_mask([p > 6, p > 7] + [0] * 6)]
+                            for p in range(9)], dtype=np.uint64)
+        self._frac_mask = by_prec[prec].reshape(n, 2)
+        self._pairs = self._chars.view(np.uint16)[:, w // 2 + 1:w // 2 + 9]  # 3 integer pairs, point, 4 decimal pairs
+        self._idx = np.full((n, 8), 100, dtype=np.intp)
+        self._scale = 10.0 ** prec
+        self._shift = 10 ** (8 - prec)  # every number with 8 decimals, the last 8 - p of them not shown
+        self._limit = 10.0 ** (_INT_DIGITS + 8) / self._shift
+
+    def __call__(self, v: np.ndarray) -> bytes | None:
+        """The text for these values (finite), or None when one is too large for the layout."""
+        k = np.rint(np.abs(v) * self._scale)
+        if not (k < self._limit).all():
+            return None
+        x = k.astype(np.int64)
+        x *= self._shift
+        idx = self._idx
+        for col in (7, 6, 5, 4):
+            np.divmod(x, 100, out=(x, idx[:, col]))
+        code = np.searchsorted(_THRESHOLDS, x, side="right")  # integer digits - 1
+        code += np.signbit(v) * _INT_DIGITS
+        for col in (2, 1):
+            np.divmod(x, 100, out=(x, idx[:, col]))
+        idx[:, 0] = x
+        self._pairs[...] = _DIGIT_PAIRS[idx]
+        lead = self._lead
+        lead |= _MINUS
+        lead &= _LEAD_MASKS[code]
+        self._frac &= self._frac_mask
+        return self._chars.tobytes().translate(None, b"\0") + self.tail
+
+
 def host_handshake(host_name: str) -> bytes:
     return f"{LOW_LEVEL}\n{HIGH_LEVEL}\n{host_name}\n\0".encode()
 
@@ -133,6 +214,8 @@ class TacviewOutput:
             for e_idx, other, _ in nbrs[k]:
                 parts.append(f",PhaseErrorTo{other}=%.2f")
         self._template = "\n".join(parts).replace("\n,", ",") + "\n"
+        self._fixed = FixedPointText(self._template) if len(order) + sum(len(x) for x in nbrs) >= FIXED_POINT_FROM \
+            else None
         self._n_edge_terms = sum(len(x) for x in nbrs)
         # values: 7 per aircraft then the signed incident edge errors; the template reads them aircraft by aircraft
         flat, j = [], 7 * n
@@ -163,10 +246,14 @@ class TacviewOutput:
         return np.concatenate([base.ravel(), err])[self._order]
 
     def _frame_text(self, t_s: float, v: np.ndarray) -> str:
-        head = f"#{t_s:.2f}\n"
+        return self._frame_bytes(t_s, v).decode()
+
+    def _frame_bytes(self, t_s: float, v: np.ndarray) -> bytes:
+        head = f"#{t_s:.2f}\n".encode()
         if np.isfinite(v).all():
-            return head + self._template % tuple(v.tolist())
-        return head + self._frame_text_partial(v)
+            body = self._fixed(v) if self._fixed is not None else None
+            return head + (body if body is not None else (self._template % tuple(v.tolist())).encode())
+        return head + self._frame_text_partial(v).encode()
 
     def _frame_text_partial(self, v: np.ndarray) -> str:
         """A frame with non-finite values: an aircraft without a position is left out, a missing
@@ -327,12 +414,11 @@ class TacviewOutput:
         live = [c for c in self._clients.values() if c.live]
         if not live:
             return
-        text = self._frame_text(t_s, v)
+        data = self._frame_bytes(t_s, v)
         if not self._started:  # the clients from the start get the objects with the first frame
-            head, _, body = text.partition("\n")
-            text = head + "\n" + self._decl + body
+            head, _, body = data.partition(b"\n")
+            data = head + b"\n" + self._decl.encode() + body
         self._started = True
-        data = text.encode()
         for c in live:
             if c.sock.fileno() in self._clients:
                 self._queue(c, data)
