@@ -11,12 +11,21 @@
    so a stream that lost frames shows. Also printed: the CPU of the simulating process and of the
    output process, and the wall time the run's own process spends in the live observer (what the
    run pays when a core is free for the output process; on a machine without one, the output
-   process's CPU comes on top). The machine's load average is printed with each case.
+   process's CPU comes on top; the output process's CPU is its own count, sent with its report). The
+   machine's load average is printed with each case.
 2. Pacing at --speed 1: imav2017 (kinematic, its full 150 s) streamed live to both outputs with the
    client and listener reading; the error is (wall - simulated) / simulated between the first and
    the last frame sent.
 
     python bench/bench_live.py [--quick] [--repeats 5] [--no-pace] [--in-process]
+
+Measured (branch live100: the rows through a shared ring, MAVLink's position messages as one buffer,
+Tacview's large frames by FixedPointText; `--no-pace --only kinematic --repeats 7`, main and the branch in
+turns, twice each, load average 0.7-1.3 on 2 cores): 100 aircraft 1.35 (1.21-1.48) and 1.26 (1.19-1.65)
+against main's 1.30 (0.84-1.84) and 1.66 (1.08-2.29); the run's own process 12.7 and 11.1 % (main 11.9 and
+23.3 %); the output process 0.53-0.61 ms CPU a frame (main 0.92-0.96). imav2017 6-DOF (`--only sixdof
+--repeats 5`): 0.99 (0.86-1.22), main 1.14 (0.87-1.37). Not yet within 1.10 at 100 aircraft: see
+docs/performance.md (the fork's copy-on-write of the run's logs, and 2 cores shared with the readers).
 """
 
 from __future__ import annotations
