@@ -596,7 +596,8 @@ def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",
     models = [m for m in ("kinematic", "jsbsim") if any(r.get("model") == m for r in rows)] or [None]
     ncols = min(3, len(metrics))
     nrows = -(-len(metrics) // ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(5.2 * ncols, 3.8 * nrows), squeeze=False)
+    # constrained layout: it makes room for the legend and the annotations where tight_layout gave up
+    fig, axes = plt.subplots(nrows, ncols, figsize=(5.2 * ncols, 3.8 * nrows), squeeze=False, layout="constrained")
     for ax in axes.flat[len(metrics):]:
         ax.set_visible(False)
     for ax, metric in zip(axes.flat, metrics):
@@ -642,7 +643,6 @@ def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",
                       title_fontsize=7)
     if title:
         fig.suptitle(title)
-    fig.tight_layout()
     return fig
 
 
