@@ -159,8 +159,13 @@ class _Listener:
             if m is not None and m.get_type() != "BAD_DATA":
                 self.msgs.append(m)
 
-    def stop(self):
-        time.sleep(0.3)
+    def stop(self, quiet_s: float = 0.3, max_s: float = 30.0):
+        """Once nothing new has been parsed for quiet_s (what the socket holds is read first: a fast
+        sender can leave thousands of datagrams queued at its close), or after max_s."""
+        end, n = time.monotonic() + max_s, -1
+        while len(self.msgs) != n and time.monotonic() < end:
+            n = len(self.msgs)
+            time.sleep(quiet_s)
         self._stop.set()
         self._th.join(5)
         self.conn.close()
