@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import socket
 import statistics
 import subprocess
@@ -171,6 +172,11 @@ class _Timed(Paced):
         super().frame(t_s, rows, edge_error_rad)
         self.spent["frames"] += time.perf_counter() - t0
 
+    def logged(self, i, t_s):
+        t0 = time.perf_counter()
+        super().logged(i, t_s)
+        self.spent["frames"] += time.perf_counter() - t0
+
     def close(self):
         t0 = time.perf_counter()
         try:
@@ -192,14 +198,17 @@ def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None
     config_yaml = config_to_yaml(cfg)  # as `dcfsim run` hands it to simulate
     ratios, loop_ratios, cpu_ratios, plain_s, live_s, child_cpu, got = [], [], [], [], [], [], ""
     spent = {"open": [], "frames": [], "close": []}
+    faults = {False: [], True: []}
     load0 = os.getloadavg()[0]
     for k in range(repeats):
         pair = {}
         for live in ((False, True) if k % 2 == 0 else (True, False)):
             obs = [_Timed(watchers.outputs(), speed=0, process=process)] if live else []
+            f0 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
             c0, t0 = time.process_time(), time.perf_counter()
             res = simulate(cfg, config_yaml=config_yaml, observers=obs)
             pair[live] = (time.perf_counter() - t0, res.loop_s, time.process_time() - c0)
+            faults[live].append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - f0)
             if live:
                 child_cpu.append(obs[0].stats.get("cpu_s", 0.0))  # the output process's own count, in its report
                 for part, v in obs[0].spent.items():
@@ -223,6 +232,8 @@ def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None
     print(f"  in the run's own process (medians): open {med['open'] * 1e3:.1f} ms, frames {med['frames'] * 1e3:.1f} ms "
           f"({med['frames'] / frames * 1e6:.0f} us per frame), close {med['close'] * 1e3:.1f} ms: "
           f"{sum(med.values()) / statistics.median(plain_s) * 100:.1f} % of the run without live")
+    print(f"  page faults of the simulating process (medians): {statistics.median(faults[True]):.0f} with live, "
+          f"{statistics.median(faults[False]):.0f} without")
     print(f"  last stream: {got}; load average {load0:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
 
 

@@ -19,7 +19,13 @@ class RowObserver(Protocol):
     """Something that watches the log as it is written (a live stream): ``open(meta)`` before the first row
     (the run's dataset attributes, with ``aircraft_ids`` and ``edges`` by id), ``frame(t_s, rows,
     edge_error_rad)`` after each row (rows[name]: the row of every time x aircraft variable, read-only
-    views), ``close()`` at the end, however the run ends. It must never change what it is given."""
+    views), ``close()`` at the end, however the run ends. It must never change what it is given.
+
+    An observer that reads the log itself (another process mapping the same memory) also has
+    ``log_memory(nbytes)``: a writable buffer of that size for the logs, or None for the recorder's own
+    (asked once, when the recorder is built; the first observer to give one is used), and
+    ``attach_log(logs, edge_log)``, told the log arrays once they exist; it is then told of each row
+    by ``logged(i, t_s)`` (row i of every log is whole) instead of ``frame()``."""
 
     def open(self, meta: dict) -> None: ...
 
@@ -36,12 +42,34 @@ class Recorder:
         self.vars = {**AIRCRAFT_VARS, **vehicle_vars}
         self.observers = list(observers)
         self.step_s = step_s
-        self.logs = {name: np.full((n_log, n_aircraft), np.nan) for name in self.vars}
-        self.edge_log = np.full((n_log, n_edges), np.nan)
+        self.logs, self.edge_log = self._allocate(n_log, n_aircraft, n_edges)
+        self._by_index = [o for o in self.observers if hasattr(o, "attach_log")]
+        self._by_row = [o for o in self.observers if not hasattr(o, "attach_log")]
+        for obs in self._by_index:
+            obs.attach_log(self.logs, self.edge_log)
         self.curve = curve
         self.edge_errors = edge_errors
         self.r_ref = reference_radius_m
         self.rows = 0  # rows written whole: a row counts once this moved past it
+
+    def _allocate(self, n_log: int, n_aircraft: int, n_edges: int):
+        """The logs, NaN-filled: in an observer's memory if one offers it (log_memory), else the process's."""
+        names = list(self.vars)
+        nbytes = 8 * n_log * (n_aircraft * len(names) + n_edges)
+        memory = None
+        for obs in self.observers:
+            ask = getattr(obs, "log_memory", None)
+            memory = ask(nbytes) if ask is not None else None
+            if memory is not None:
+                break
+        if memory is None:
+            return ({name: np.full((n_log, n_aircraft), np.nan) for name in names},
+                    np.full((n_log, n_edges), np.nan))
+        whole = np.frombuffer(memory, dtype=float, count=nbytes // 8)
+        whole.fill(np.nan)
+        block = n_log * n_aircraft
+        logs = {name: whole[k * block:(k + 1) * block].reshape(n_log, n_aircraft) for k, name in enumerate(names)}
+        return logs, whole[len(names) * block:].reshape(n_log, n_edges)
 
     def record(self, st, bank_cmd_rad, formation, tick: int, extras: dict[str, np.ndarray]) -> None:
         """One row: the true state, the commands, the formation's view, and the model's own variables."""
@@ -66,9 +94,12 @@ class Recorder:
         self.rows += 1
         if self.observers:
             t_s = float(np.round(tick * self.step_s, 9))  # as the dataset's time coordinate
-            rows = {name: log[i] for name, log in self.logs.items()}
-            for obs in self.observers:
-                obs.frame(t_s, rows, self.edge_log[i])
+            for obs in self._by_index:
+                obs.logged(i, t_s)
+            if self._by_row:
+                rows = {name: log[i] for name, log in self.logs.items()}
+                for obs in self._by_row:
+                    obs.frame(t_s, rows, self.edge_log[i])
 
     def dataset(self, time_s: np.ndarray, coords: dict, attrs: dict) -> xr.Dataset:
         """The rows written as one labelled dataset (time x aircraft, time x edge)."""

@@ -35,9 +35,10 @@ class Paced:
     clock (``Pacer``): what ``dcfsim run --live`` hands the run. Closing closes them all.
 
     process: run the outputs in a child process (``worker.ChildOutputs``; the default where the
-    system can fork), so that the run only copies each row and the formatting and sending overlap the
-    simulation; False runs them in this process. After close(), ``stats`` says how late the child sent
-    frames (empty in-process)."""
+    system can fork), so that the run only tells it of each row (the recorder keeps its logs in
+    memory the child shares: log_memory) and the formatting and sending overlap the simulation;
+    False runs them in this process. After close(), ``stats`` says how late the child sent frames
+    (empty in-process)."""
 
     def __init__(self, outputs, speed: float = 1.0, pacer: Pacer | None = None, process: bool | None = None) -> None:
         self.outputs = list(outputs)
@@ -45,17 +46,39 @@ class Paced:
         self.process = can_fork() if process is None else bool(process)
         self._open: list = []
         self._child: ChildOutputs | None = None
+        self._spare = ChildOutputs(self.outputs, self.pacer.speed) if self.process and self.outputs else None
+        self._log = None
         self.stats: dict = {}
 
+    def log_memory(self, nbytes: int):
+        """Memory the output process shares, for the recorder's logs (None in-process)."""
+        return self._spare.log_memory(nbytes) if self._spare is not None else None
+
+    def attach_log(self, logs: dict, edge_log) -> None:
+        self._log = (list(logs), logs, edge_log)
+        if self._spare is not None:
+            self._spare.attach_log(logs, edge_log)
+
     def open(self, meta: dict) -> None:
-        if self.process and self.outputs:
-            child = ChildOutputs(self.outputs, self.pacer.speed)
+        if self._spare is not None:
+            child, self._spare = self._spare, None
             child.open(meta)  # an output's open error is raised here, as in-process
             self._child = child
             return
         for out in self.outputs:
             out.open(meta)
             self._open.append(out)
+
+    def logged(self, i: int, t_s: float) -> None:
+        """Row i of the attached logs is whole: handed on by index to the output process."""
+        self.pacer.wait(t_s)
+        if self._child is not None:
+            self._child.logged(i, t_s)
+            return
+        names, logs, edge_log = self._log
+        rows = {name: logs[name][i] for name in names}
+        for out in self.outputs:
+            out.frame(t_s, rows, edge_log[i])
 
     def frame(self, t_s: float, rows, edge_error_rad) -> None:
         self.pacer.wait(t_s)
@@ -66,6 +89,7 @@ class Paced:
             out.frame(t_s, rows, edge_error_rad)
 
     def close(self) -> None:
+        self._spare = ChildOutputs(self.outputs, self.pacer.speed) if self.process and self.outputs else None
         if self._child is not None:
             child, self._child = self._child, None
             child.close()

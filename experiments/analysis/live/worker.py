@@ -3,13 +3,16 @@ overlap the simulation on another core.
 
 Owns the child's life and the two pipes between the processes. The child is forked when the outputs
 open (it inherits the outputs as they were built, opens them, and says whether that worked; an
-open error is raised again in the parent). Each frame the parent copies the row's values (float64)
-into the next slot of a ring of shared memory (an anonymous shared mapping made before the fork) and
-writes a 4-float message into the pipe: kind, slot, t_s, the wall time of the handoff (a layout
-message with the variable names and the ring's slots first, and again if they change). The child
-reads the message, copies the slot out and counts it as free (a counter in the ring's first bytes,
-which the parent waits on when the ring is full), calls each output's frame(), and when the pipe
-closes (the parent's close(), or the parent's death) closes the outputs and reports back their
+open error is raised again in the parent). A run's recorder keeps its logs in memory the child
+shares (log_memory: an anonymous shared mapping made before the fork), so a logged row costs the
+parent one 4-float message in the pipe: kind, row, t_s, the wall time of the handoff (after a
+message with the logs' layout). Rows handed on one at a time (frame(), as a replay does) are
+copied into the next slot of a ring of shared memory instead (a layout message with the variable
+names and the ring's slots first, and again if they change); the child copies the slot out and
+counts it as free (a counter in the ring's first bytes, which the parent waits on when the ring is
+full). The child takes the frames waiting in the pipe together (up to HOLD_FRAMES), hands them to
+each output at once (its frames(), else frame() by frame) and sends them; when the pipe closes
+(the parent's close(), or the parent's death) it closes the outputs and reports back their
 counters and how late frames went out. A frame larger than the ring goes through the pipe itself
 (kind, payload size, t_s, handoff, then the values).
 
@@ -38,14 +41,14 @@ from experiments.analysis.live import meta as M
 from experiments.analysis.export import enu_to_geodetic
 from experiments.analysis.live.pacing import LAG_ABS_S, LAG_REL
 
-_LAYOUT, _FRAME, _SLOT = 1.0, 2.0, 3.0
+_LAYOUT, _FRAME, _SLOT, _LOG, _ROW = 1.0, 2.0, 3.0, 4.0, 5.0
 _HEADER = 4  # float64s: kind, payload size (floats or bytes) or slot, t_s, handoff wall time
 _PIPE_BYTES = 1 << 20  # the most frames the run may be ahead of the child (Linux; the kernel default elsewhere)
 RING_BYTES = 1 << 20  # the shared ring's frames: the most the run may be ahead of the child
 RING_SLOTS = 64  # at most this many frames in the ring
 _RING_WAIT_S = 0.0002  # how often a run that is a ring ahead of the child looks again
 POLL_S = 0.01  # at --speed 0 the child takes the frames in batches, this often
-HOLD_FRAMES = 16  # at most this many frames queued in the outputs before a send, when the run is ahead
+HOLD_FRAMES = 16  # at most this many frames handed to the outputs at once, when the run is ahead
 CLOSE_TIMEOUT_S = 30.0  # what close() waits for the child to drain and close before killing it
 EXIT_TIMEOUT_S = 5.0  # a child that has closed and reported is given this long to exit before it is killed
 _open_fds: set[int] = set()  # parent-side pipe ends of every live child: a later child closes them
@@ -139,9 +142,60 @@ class ChildOutputs:
         self._ring = None
         self._put = 0  # frames put in the ring
         self._slots = None
+        self._memory = None  # the shared mapping the recorder's logs are in (log_memory)
+        self._log = None  # (names, logs, edge_log, layout message) once attach_log has them in _memory
+        self._row_head = np.array([_ROW, 0.0, 0.0, 0.0])
         self.stats: dict = {}
 
     # ---- parent ---------------------------------------------------------------------------------
+    def log_memory(self, nbytes: int):
+        """Shared memory for the run's logs (the recorder asks before the child is forked): the child
+        reads the rows where they are written."""
+        if self.pid is not None or nbytes <= 0:
+            return None
+        self._memory = mmap.mmap(-1, nbytes)  # anonymous and shared; pages are backed once touched
+        return self._memory
+
+    def attach_log(self, logs: dict, edge_log) -> None:
+        """The recorder's logs: rows are then handed on by index (logged) if they are in log_memory's
+        mapping, else copied (frame)."""
+        arrays = list(logs.values()) + [edge_log]
+        offsets = None
+        if self._memory is not None:
+            base = np.frombuffer(self._memory, dtype=np.uint8).ctypes.data
+            offsets = [a.ctypes.data - base for a in arrays]
+            if not all(0 <= o and o + a.nbytes <= len(self._memory) and a.flags.c_contiguous
+                       for o, a in zip(offsets, arrays)):
+                offsets = None
+        names = list(logs)
+        lay = None
+        if offsets is not None:
+            lay = pickle.dumps((names, [a.shape for a in arrays], offsets), protocol=pickle.HIGHEST_PROTOCOL)
+        self._log = (names, logs, edge_log, lay)
+        if lay is not None and self._w is not None:
+            self._send_log_layout()
+
+    def _send_log_layout(self) -> None:
+        lay = self._log[3]
+        _write_all(self._w, np.array([_LOG, len(lay), 0.0, 0.0]).tobytes() + lay)
+
+    def logged(self, i: int, t_s: float) -> None:
+        """Row i of the attached logs is whole (its time t_s)."""
+        if self._broken or self._w is None:
+            return
+        names, logs, edge_log, lay = self._log
+        if lay is None:
+            self.frame(t_s, {name: logs[name][i] for name in names}, edge_log[i])
+            return
+        head = self._row_head
+        head[1], head[2], head[3] = i, t_s, time.perf_counter()
+        try:
+            os.write(self._w, head)  # 32 bytes: one atomic write into a pipe
+        except BrokenPipeError:
+            self._broken = True
+            print("live: the output process stopped; the run goes on without live output",
+                  file=self._out or sys.stderr, flush=True)
+
     def open(self, meta: dict) -> None:
         r_data, w_data = os.pipe()
         r_back, w_back = os.pipe()
@@ -172,7 +226,7 @@ class ChildOutputs:
                         os.close(fd)
                     except OSError:
                         pass
-                code = _child(self.outputs, meta, r_data, w_back, self.speed, self._out, ring)
+                code = _child(self.outputs, meta, r_data, w_back, self.speed, self._out, ring, self._memory)
             except SystemExit:
                 code = 0
             except BaseException:  # noqa: BLE001 - the child reports and exits, whatever happened
@@ -202,6 +256,8 @@ class ChildOutputs:
                                + (f": {reply[1]}" if reply is not None else ""))
         for o, attrs in zip(self.outputs, reply[1]):
             _set_attrs(o, attrs)
+        if self._log is not None and self._log[3] is not None:
+            self._send_log_layout()
 
     def _layout(self, rows: dict, edge_error_rad) -> None:
         names = list(rows)
@@ -351,7 +407,7 @@ def _set_attrs(o, attrs: dict) -> None:
 
 
 # ---- child ----------------------------------------------------------------------------------------
-def _child(outputs, meta, r: int, w: int, speed: float, out, ring=None) -> int:
+def _child(outputs, meta, r: int, w: int, speed: float, out, ring=None, memory=None) -> int:
     ppid = os.getppid()
 
     def idle():
@@ -375,9 +431,15 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring=None) -> int:
     _send_msg(w, ("opened", [_public(o) for o in outputs]))
     os.set_blocking(r, False)
     live = list(outputs)
+    for o in live:
+        if hasattr(o, "hold"):
+            o.hold = False  # a batch is sent whole at the end of the call
     head = np.empty(_HEADER)
     head_view = memoryview(head).cast("B")
-    buf = rows = err_view = slots = None
+    peek = np.empty(_HEADER)
+    peek_view = memoryview(peek).cast("B")
+    buf = rows = err_view = slots = None  # the ring's or the pipe's frames: a (HOLD_FRAMES, total) batch
+    log = None  # the run's logs in shared memory: (rows by name, edge log)
     taken = np.frombuffer(ring, dtype=np.int64, count=1) if ring is not None else None
     try:
         origin = M.origin(meta)
@@ -385,83 +447,125 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring=None) -> int:
         origin = None
     stats = {"frames": 0, "max_delay_s": 0.0, "first_sent": None, "last_sent": None, "first_t": None, "last_t": None}
     reported = False
-    held = 0
-
-    def flush_all():
-        for o in list(live):
-            flush = getattr(o, "flush", None)
-            if flush is not None:
-                try:
-                    flush()
-                except Exception as e:  # noqa: BLE001
-                    live.remove(o)
-                    print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr, flush=True)
+    t_batch = np.empty(HOLD_FRAMES)
+    h_batch = np.empty(HOLD_FRAMES)
 
     def empty():
-        """The pipe is drained: send what is held; at speed 0 nap (the run fills the pipe meanwhile,
-        and is not woken out of its core at every frame), else wait for the next frame."""
-        nonlocal held
-        if held:
-            flush_all()
-            held = 0
+        """Nothing in the pipe: at speed 0 nap (the run fills the pipe meanwhile, the next batch is
+        larger, and the run is not woken out of its core at every frame), else wait for the next frame."""
         if speed == 0.0:
             time.sleep(POLL_S)
             idle()
         elif not select.select([r], [], [], 1.0)[0]:
             idle()
 
+    def next_header() -> bool:
+        """The next message's header into peek if one is waiting now (completed if it came in part)."""
+        try:
+            k = os.readv(r, [peek_view])
+        except BlockingIOError:
+            return False
+        if k == 0:
+            return False  # end of file: the main read sees it
+        if k < peek_view.nbytes and _read_exact(r, peek_view.nbytes - k, peek_view[k:], idle) is None:
+            return False
+        return True
+
+    def deliver(n: int, batch_rows: dict, edges) -> None:
+        ts = t_batch[:n]
+        if geo and len(live) > 1:
+            batch_rows[M.GEODETIC] = (origin, enu_to_geodetic(batch_rows["east_m"], batch_rows["north_m"],
+                                                              batch_rows["up_m"], origin))
+        for o in list(live):
+            try:
+                many = getattr(o, "frames", None)
+                if many is not None:
+                    many(ts, batch_rows, edges)
+                    continue
+                for k in range(n):
+                    if hasattr(o, "hold"):
+                        o.hold = k < n - 1
+                    o.frame(float(ts[k]), {name: v[k] if name != M.GEODETIC else
+                                           (v[0], tuple(x[k] for x in v[1])) for name, v in batch_rows.items()},
+                            edges[k])
+            except Exception as e:  # noqa: BLE001 - one output failing never stops the run
+                live.remove(o)
+                print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr, flush=True)
+
+    have = False  # a header read ahead (in peek) and not yet handled
+    geo = False
     try:
         while True:
-            if _read_exact(r, head_view.nbytes, head_view, idle, empty) is None:
+            if have:
+                head[:] = peek
+                have = False
+            elif _read_exact(r, head_view.nbytes, head_view, idle, empty) is None:
                 break
             kind, size = head[0], int(head[1])
-            if kind == _LAYOUT:
+            if kind in (_LAYOUT, _LOG):
                 lay = _read_exact(r, size, idle=idle)
                 if lay is None:
                     break
+                if kind == _LOG:
+                    names, shapes, offsets = pickle.loads(bytes(lay))
+                    arrays = [np.frombuffer(memory, dtype=float, count=int(np.prod(sh)), offset=o).reshape(sh)
+                              for sh, o in zip(shapes, offsets)]
+                    log = (dict(zip(names, arrays[:-1])), arrays[-1])
+                    geo = origin is not None and all(k in log[0] for k in ("east_m", "north_m", "up_m"))
+                    continue
                 names, sizes, n_edges, n_slots = pickle.loads(bytes(lay))
                 total = sum(sizes) + n_edges
-                buf = np.empty(total)
+                buf = np.empty((HOLD_FRAMES, total))
                 slots = np.frombuffer(ring, dtype=float, count=n_slots * total, offset=8).reshape(n_slots, total) \
                     if n_slots else None
                 rows, j = {}, 0
                 for k, s in zip(names, sizes):
-                    rows[k] = buf[j:j + s]
+                    rows[k] = (j, j + s)
                     j += s
-                err_view = buf[j:j + n_edges]
-                # the outputs' common geodetic conversion, once a frame for all of them (meta.geodetic)
+                err_view = (j, j + n_edges)
+                # the outputs' common geodetic conversion, once a batch for all of them (meta.geodetic)
                 geo = origin is not None and all(k in rows for k in ("east_m", "north_m", "up_m"))
                 continue
-            if kind == _SLOT and slots is not None and 0 <= size < len(slots):
-                np.copyto(buf, slots[size])
-                taken[0] += 1  # the slot is the parent's again
-            elif buf is None or size != buf.size or _read_exact(r, buf.nbytes, memoryview(buf).cast("B"), idle) is None:
-                break
-            if geo and len(live) > 1:
-                rows[M.GEODETIC] = (origin, enu_to_geodetic(rows["east_m"], rows["north_m"], rows["up_m"], origin))
-            t_s, handoff = float(head[2]), float(head[3])
-            # more frames waiting (the run is ahead): queue this one and send several at once
-            hold = held < HOLD_FRAMES and bool(select.select([r], [], [], 0.0)[0])
-            for o in live:
-                if hasattr(o, "hold"):
-                    o.hold = hold
-            for o in list(live):
-                try:
-                    o.frame(t_s, rows, err_view)
-                except Exception as e:  # noqa: BLE001 - one output failing never stops the run
-                    live.remove(o)
-                    print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr, flush=True)
-            if hold:
-                held += 1
+            # a frame: it and the frames of its kind waiting after it are one batch
+            t_batch[0], h_batch[0] = head[2], head[3]
+            n = 1
+            if kind == _ROW and log is not None:
+                first = size
+                while n < HOLD_FRAMES and next_header():
+                    if peek[0] != _ROW or int(peek[1]) != first + n:
+                        have = True
+                        break
+                    t_batch[n], h_batch[n] = peek[2], peek[3]
+                    n += 1
+                batch_rows = {name: v[first:first + n] for name, v in log[0].items()}
+                edges = log[1][first:first + n]
+            elif kind == _SLOT and slots is not None and 0 <= size < len(slots):
+                np.copyto(buf[0], slots[size])
+                while n < HOLD_FRAMES and next_header():
+                    if peek[0] != _SLOT or not 0 <= int(peek[1]) < len(slots):
+                        have = True
+                        break
+                    np.copyto(buf[n], slots[int(peek[1])])
+                    t_batch[n], h_batch[n] = peek[2], peek[3]
+                    n += 1
+                taken[0] += n  # the slots are the parent's again
+                batch_rows = {name: buf[:n, a:b] for name, (a, b) in rows.items()}
+                edges = buf[:n, err_view[0]:err_view[1]]
+            elif kind == _FRAME and buf is not None and size == buf.shape[1] and \
+                    _read_exact(r, buf[0].nbytes, memoryview(buf[0]).cast("B"), idle) is not None:
+                batch_rows = {name: buf[:1, a:b] for name, (a, b) in rows.items()}
+                edges = buf[:1, err_view[0]:err_view[1]]
             else:
-                held = 0
-                flush_all()
+                break
+            deliver(n, batch_rows, edges)
             now = time.perf_counter()
-            delay = now - handoff
             if stats["first_sent"] is None:
-                stats["first_sent"], stats["first_t"] = now, t_s
-            stats["last_sent"], stats["last_t"] = now, t_s
-            stats["frames"] += 1
+                stats["first_sent"], stats["first_t"] = now, float(t_batch[0])
+            stats["last_sent"], stats["last_t"] = now, float(t_batch[n - 1])
+            stats["frames"] += n
+            delays = now - h_batch[:n]
+            k = int(np.argmax(delays))
+            delay, t_s = float(delays[k]), float(t_batch[k])
             stats["max_delay_s"] = max(stats["max_delay_s"], delay)
             if speed > 0.0 and not reported and delay > LAG_ABS_S \
                     and delay > LAG_REL * (t_s - stats["first_t"]) / speed:
