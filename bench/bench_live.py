@@ -132,7 +132,7 @@ class Watchers:
 
     def outputs(self, rate_hz: float = 10.0):
         return [TacviewOutput(port=self.tcp_port, wait_for_clients=1, wait_timeout_s=30),
-                MavlinkOutput(port=self.udp_port, rate_hz=rate_hz, out=_Quiet())]
+                MavlinkOutput(port=self.udp_port, rate_hz=rate_hz)]
 
     def got(self) -> str:
         """What the client and the listener received from the last stream."""
@@ -185,17 +185,17 @@ class _Timed(Paced):
             self.spent["close"] += time.perf_counter() - t0
 
 
-class _Quiet:
-    def write(self, _text):
-        return 0
-
-    def flush(self):
-        pass
-
-
 def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None) -> None:
-    simulate(cfg)  # warm: imports, caches, first-touch
     config_yaml = config_to_yaml(cfg)  # as `dcfsim run` hands it to simulate
+    t0 = time.perf_counter()
+    simulate(cfg, config_yaml=config_yaml)  # warm: imports, caches, first-touch
+    t1 = time.perf_counter()
+    # and a first live run: the output server starts (once a process; `dcfsim run --live` starts it
+    # before building the run), the outputs' modules and their tables are warmed
+    simulate(cfg, config_yaml=config_yaml, observers=[Paced(watchers.outputs(), speed=0, process=process)])
+    first = time.perf_counter() - t1
+    watchers.got()
+    print(f"{label}: warm-up without live {t1 - t0:.3f} s, the process's first live run {first:.3f} s")
     ratios, loop_ratios, cpu_ratios, plain_s, live_s, child_cpu, got = [], [], [], [], [], [], ""
     spent = {"open": [], "frames": [], "close": []}
     faults = {False: [], True: []}

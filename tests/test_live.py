@@ -643,21 +643,24 @@ def test_ctrl_c_during_a_live_run_ends_it_and_leaves_no_process(tmp_path):
         pytest.fail("a process of the live run outlived it")
 
 
+class _Slow:
+    """A live output that needs 10 ms a frame (module level: the output process gets it pickled)."""
+
+    def open(self, meta):
+        pass
+
+    def frame(self, t_s, rows, edge_error_rad):
+        time.sleep(0.01)
+
+    def close(self):
+        pass
+
+
 @pytest.mark.skipif(not hasattr(os, "fork"), reason="the child process needs fork")
 def test_outputs_that_fall_behind_a_paced_stream_say_so_once(ds, capfd):
     from experiments.analysis.live import Paced
 
-    class Slow:
-        def open(self, meta):
-            pass
-
-        def frame(self, t_s, rows, edge_error_rad):
-            time.sleep(0.01)
-
-        def close(self):
-            pass
-
-    paced = Paced([Slow()], speed=50, process=True)  # 30 s in 0.6 s, but the output needs 3 s
+    paced = Paced([_Slow()], speed=50, process=True)  # 30 s in 0.6 s, but the output needs 3 s
     _paced_rows(ds, paced)
     err = capfd.readouterr().err
     assert err.count("live: the outputs cannot keep up with --speed 50") == 1, err

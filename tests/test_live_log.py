@@ -1,7 +1,8 @@
-"""A run's live outputs reading the run's own log (experiments/simulation/recorder.py, log_memory and
-logged; experiments/analysis/live/worker.py): the recorder writes its logs into memory the output
-process shares, tells it each row by index, and the child hands the rows waiting to each output in
-batches. Checked against the run's dataset, value for value, and against a run without live."""
+"""A run's live outputs fed from the run's own log (experiments/simulation/recorder.py, rows_together
+and logged; experiments/analysis/live/worker.py): the recorder keeps its logs as one row table, a
+logged row goes to the output process in one copy, and the child hands the rows waiting to each
+output in batches. Checked against the run's dataset, value for value, and against a run without
+live."""
 
 import json
 import os
@@ -88,41 +89,37 @@ def test_the_child_reads_every_row_where_the_run_wrote_it(tmp_path, batched):
 
 
 class _Indexed:
-    """An observer that offers the recorder memory and is told rows by index."""
+    """An observer that asks for the logs as one row table and is told rows by index."""
 
-    def __init__(self, spare=0):
-        self.spare = spare
+    rows_together = True
+
+    def __init__(self):
         self.told = []
-        self.memory = None
 
-    def log_memory(self, nbytes):
-        self.memory = bytearray(nbytes + self.spare)
-        return self.memory
-
-    def attach_log(self, logs, edge_log):
-        self.logs, self.edge_log = logs, edge_log
+    def attach_log(self, logs, edge_log, table):
+        self.logs, self.edge_log, self.table = logs, edge_log, table
 
     def open(self, meta):
         pass
 
     def logged(self, i, t_s):
-        self.told.append((i, t_s, float(self.logs["east_m"][i][0])))
+        self.told.append((i, t_s, self.table[i].copy()))
 
     def close(self):
         pass
 
 
-def test_the_recorder_keeps_its_logs_in_the_memory_an_observer_offers():
+def test_the_recorder_keeps_its_logs_as_one_row_table_when_asked():
     plain = simulate(_cfg()).dataset
-    obs = _Indexed(spare=64)
+    obs = _Indexed()
     live = simulate(_cfg(), observers=[obs]).dataset
-    whole = np.frombuffer(obs.memory, dtype=float)
     for name in plain.data_vars:
         np.testing.assert_array_equal(live[name].values, plain[name].values)
-        if name != "edge_error_rad":
-            assert np.shares_memory(obs.logs[name], whole)
-    assert np.shares_memory(obs.edge_log, whole)
-    # told once a row, in order, when the row was whole, at the dataset's times
+    # told once a row, in order, when the row was whole, at the dataset's times; each row of the table
+    # is every log's row in the order of the logs, then the edges'
     assert [i for i, _, _ in obs.told] == list(range(plain.sizes["time"]))
     assert [t for _, t, _ in obs.told] == plain.time.values.tolist()
-    assert [e for _, _, e in obs.told] == plain.east_m.values[:, 0].tolist()
+    names = list(obs.logs)
+    for i, _, row in obs.told:
+        want = np.concatenate([plain[name].values[i] for name in names] + [plain.edge_error_rad.values[i]])
+        np.testing.assert_array_equal(row, want)

@@ -21,11 +21,11 @@ class RowObserver(Protocol):
     edge_error_rad)`` after each row (rows[name]: the row of every time x aircraft variable, read-only
     views), ``close()`` at the end, however the run ends. It must never change what it is given.
 
-    An observer that reads the log itself (another process mapping the same memory) also has
-    ``log_memory(nbytes)``: a writable buffer of that size for the logs, or None for the recorder's own
-    (asked once, when the recorder is built; the first observer to give one is used), and
-    ``attach_log(logs, edge_log)``, told the log arrays once they exist; it is then told of each row
-    by ``logged(i, t_s)`` (row i of every log is whole) instead of ``frame()``."""
+    An observer that reads the log itself has ``attach_log(logs, edge_log, table)``, told the log arrays
+    once they exist, and is then told of each row by ``logged(i, t_s)`` (row i of every log is whole)
+    instead of ``frame()``. If one has ``rows_together`` true, the logs are column blocks of one
+    (rows, every variable's aircraft then the edges) table, in the order of ``logs`` (a row is then
+    one block of memory, copied whole); table is that array, or None when the logs are separate."""
 
     def open(self, meta: dict) -> None: ...
 
@@ -42,34 +42,25 @@ class Recorder:
         self.vars = {**AIRCRAFT_VARS, **vehicle_vars}
         self.observers = list(observers)
         self.step_s = step_s
-        self.logs, self.edge_log = self._allocate(n_log, n_aircraft, n_edges)
+        self.logs, self.edge_log, self.table = self._allocate(n_log, n_aircraft, n_edges)
         self._by_index = [o for o in self.observers if hasattr(o, "attach_log")]
         self._by_row = [o for o in self.observers if not hasattr(o, "attach_log")]
         for obs in self._by_index:
-            obs.attach_log(self.logs, self.edge_log)
+            obs.attach_log(self.logs, self.edge_log, self.table)
         self.curve = curve
         self.edge_errors = edge_errors
         self.r_ref = reference_radius_m
         self.rows = 0  # rows written whole: a row counts once this moved past it
 
     def _allocate(self, n_log: int, n_aircraft: int, n_edges: int):
-        """The logs, NaN-filled: in an observer's memory if one offers it (log_memory), else the process's."""
+        """The logs, NaN-filled: one array each, or column blocks of one row table (rows_together)."""
         names = list(self.vars)
-        nbytes = 8 * n_log * (n_aircraft * len(names) + n_edges)
-        memory = None
-        for obs in self.observers:
-            ask = getattr(obs, "log_memory", None)
-            memory = ask(nbytes) if ask is not None else None
-            if memory is not None:
-                break
-        if memory is None:
+        if not any(getattr(obs, "rows_together", False) for obs in self.observers):
             return ({name: np.full((n_log, n_aircraft), np.nan) for name in names},
-                    np.full((n_log, n_edges), np.nan))
-        whole = np.frombuffer(memory, dtype=float, count=nbytes // 8)
-        whole.fill(np.nan)
-        block = n_log * n_aircraft
-        logs = {name: whole[k * block:(k + 1) * block].reshape(n_log, n_aircraft) for k, name in enumerate(names)}
-        return logs, whole[len(names) * block:].reshape(n_log, n_edges)
+                    np.full((n_log, n_edges), np.nan), None)
+        table = np.full((n_log, n_aircraft * len(names) + n_edges), np.nan)
+        logs = {name: table[:, k * n_aircraft:(k + 1) * n_aircraft] for k, name in enumerate(names)}
+        return logs, table[:, len(names) * n_aircraft:], table
 
     def record(self, st, bank_cmd_rad, formation, tick: int, extras: dict[str, np.ndarray]) -> None:
         """One row: the true state, the commands, the formation's view, and the model's own variables."""

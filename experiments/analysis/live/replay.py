@@ -35,9 +35,9 @@ class Paced:
     clock (``Pacer``): what ``dcfsim run --live`` hands the run. Closing closes them all.
 
     process: run the outputs in a child process (``worker.ChildOutputs``; the default where the
-    system can fork), so that the run only tells it of each row (the recorder keeps its logs in
-    memory the child shares: log_memory) and the formatting and sending overlap the simulation;
-    False runs them in this process. After close(), ``stats`` says how late the child sent frames
+    system can), so that the run only copies each row over (the recorder keeps its logs as one row
+    table: rows_together) and the formatting and sending overlap the simulation; False runs them in
+    this process. After close(), ``stats`` says how late the child sent frames
     (empty in-process)."""
 
     def __init__(self, outputs, speed: float = 1.0, pacer: Pacer | None = None, process: bool | None = None) -> None:
@@ -50,14 +50,14 @@ class Paced:
         self._log = None
         self.stats: dict = {}
 
-    def log_memory(self, nbytes: int):
-        """Memory the output process shares, for the recorder's logs (None in-process)."""
-        return self._spare.log_memory(nbytes) if self._spare is not None else None
+    @property
+    def rows_together(self) -> bool:
+        return self._spare is not None
 
-    def attach_log(self, logs: dict, edge_log) -> None:
+    def attach_log(self, logs: dict, edge_log, table=None) -> None:
         self._log = (list(logs), logs, edge_log)
         if self._spare is not None:
-            self._spare.attach_log(logs, edge_log)
+            self._spare.attach_log(logs, edge_log, table)
 
     def open(self, meta: dict) -> None:
         if self._spare is not None:
@@ -70,7 +70,7 @@ class Paced:
             self._open.append(out)
 
     def logged(self, i: int, t_s: float) -> None:
-        """Row i of the attached logs is whole: handed on by index to the output process."""
+        """Row i of the attached logs is whole: copied over to the output process."""
         self.pacer.wait(t_s)
         if self._child is not None:
             self._child.logged(i, t_s)

@@ -30,7 +30,9 @@ import os
 import pickle
 import select
 import signal
+import socket
 import struct
+import subprocess
 import sys
 import threading
 import time
@@ -41,7 +43,7 @@ from experiments.analysis.live import meta as M
 from experiments.analysis.export import enu_to_geodetic
 from experiments.analysis.live.pacing import LAG_ABS_S, LAG_REL
 
-_LAYOUT, _FRAME, _SLOT, _LOG, _ROW = 1.0, 2.0, 3.0, 4.0, 5.0
+_LAYOUT, _FRAME, _SLOT = 1.0, 2.0, 3.0
 _HEADER = 4  # float64s: kind, payload size (floats or bytes) or slot, t_s, handoff wall time
 _PIPE_BYTES = 1 << 20  # the most frames the run may be ahead of the child (Linux; the kernel default elsewhere)
 RING_BYTES = 1 << 20  # the shared ring's frames: the most the run may be ahead of the child
@@ -51,11 +53,132 @@ POLL_S = 0.01  # at --speed 0 the child takes the frames in batches, this often
 HOLD_FRAMES = 16  # at most this many frames handed to the outputs at once, when the run is ahead
 CLOSE_TIMEOUT_S = 30.0  # what close() waits for the child to drain and close before killing it
 EXIT_TIMEOUT_S = 5.0  # a child that has closed and reported is given this long to exit before it is killed
-_open_fds: set[int] = set()  # parent-side pipe ends of every live child: a later child closes them
+PRELOAD = ("experiments.analysis.live.tacview", "experiments.analysis.live.mavlink")  # what the server imports once
+SERVER_START_TIMEOUT_S = 60.0  # what a first live run waits for the output server to answer
 
 
 def can_fork() -> bool:
-    return hasattr(os, "fork") and sys.platform != "darwin"
+    """Whether live outputs can run in an output process here (Linux: fork, memfd, fd passing)."""
+    return (hasattr(os, "fork") and hasattr(os, "memfd_create") and hasattr(socket, "send_fds")
+            and sys.platform != "darwin")
+
+
+class _Server:
+    """The output server: an interpreter of its own (started once a process, with the outputs'
+    modules imported) that forks an output process per live run. The run's process is never forked:
+    its pages are never shared with a child (nothing it writes afterwards is copied on write) and its
+    size does not slow the fork. (multiprocessing's forkserver would do the forking, but each of its
+    children imports the main module again: a script without a __main__ guard would run again.)
+
+    Protocol over a Unix socket pair: the parent sends an 8-byte payload length with the child's
+    file descriptors, then the payload (pickled; the server never unpickles it: the child does);
+    the server forks and answers with the child's pid. It ends when the socket closes (the parent's
+    exit or death); its children are reaped by the kernel (SIGCHLD ignored)."""
+
+    _instance = None
+    _lock = threading.Lock()
+
+    def __init__(self) -> None:
+        ours, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_STREAM)
+        root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+        env = dict(os.environ)
+        env["PYTHONPATH"] = os.pathsep.join([root] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
+        code = ("import signal; signal.signal(signal.SIGINT, signal.SIG_IGN); "
+                f"from experiments.analysis.live.worker import _server_main; _server_main({theirs.fileno()})")
+        self.proc = subprocess.Popen([sys.executable, "-c", code], pass_fds=(theirs.fileno(),),
+                                     stdin=subprocess.DEVNULL, env=env, cwd=root)
+        theirs.close()
+        self.sock = ours
+        atexit.register(self.stop)
+
+    @classmethod
+    def get(cls) -> "_Server":
+        with cls._lock:
+            if cls._instance is None or cls._instance.proc.poll() is not None:
+                cls._instance = _Server()
+            return cls._instance
+
+    def spawn(self, payload: bytes, fds: list[int]) -> int:
+        """A forked output process with these fds (its 0, 1, 2, 3: data, back, ring, stderr); its pid."""
+        with self._lock:
+            self.sock.settimeout(SERVER_START_TIMEOUT_S)
+            socket.send_fds(self.sock, [struct.pack("<Q", len(payload))], fds)
+            self.sock.sendall(payload)
+            got = b""
+            while len(got) < 8:
+                chunk = self.sock.recv(8 - len(got))
+                if not chunk:
+                    raise RuntimeError("live: the output server stopped")
+                got += chunk
+        return struct.unpack("<q", got)[0]
+
+    def stop(self) -> None:
+        """Close the socket (the server ends) and wait a moment for it."""
+        atexit.unregister(self.stop)
+        try:
+            self.sock.close()
+            self.proc.wait(2.0)
+        except (OSError, subprocess.TimeoutExpired):
+            self.proc.kill()
+
+
+def prestart() -> None:
+    """Start the output server now, in the background: the first live run then does not wait for
+    its interpreter to start and import the outputs (a few tenths of a second, once a process)."""
+    if can_fork():
+        _Server.get()
+
+
+def _server_main(fd: int) -> None:
+    """The output server's loop (in its own interpreter)."""
+    import importlib
+    import traceback
+
+    signal.signal(signal.SIGCHLD, signal.SIG_IGN)  # children are reaped by the kernel
+    for name in PRELOAD:
+        importlib.import_module(name)
+    sock = socket.socket(fileno=fd)
+    while True:
+        try:
+            msg, fds, _, _ = socket.recv_fds(sock, 8, 8)
+        except OSError:
+            break
+        if not msg:
+            break
+        while len(msg) < 8:
+            more = sock.recv(8 - len(msg))
+            if not more:
+                return
+            msg += more
+        n = struct.unpack("<Q", msg)[0]
+        payload = bytearray()
+        while len(payload) < n:
+            chunk = sock.recv(min(n - len(payload), 1 << 20))
+            if not chunk:
+                return
+            payload += chunk
+        pid = os.fork()
+        if pid == 0:  # the output process: never returns into the server's loop
+            code = 1
+            try:
+                sock.close()
+                signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+                code = _child_main(bytes(payload), fds)
+            except SystemExit:
+                code = 0
+            except BaseException:  # noqa: BLE001 - the child reports and exits, whatever happened
+                try:
+                    traceback.print_exc()
+                except BaseException:  # noqa: BLE001
+                    pass
+            finally:
+                os._exit(code)
+        for f in fds:
+            os.close(f)
+        try:
+            sock.sendall(struct.pack("<q", pid))
+        except OSError:
+            break
 
 
 def _write_all(fd: int, data) -> None:
@@ -142,54 +265,32 @@ class ChildOutputs:
         self._ring = None
         self._put = 0  # frames put in the ring
         self._slots = None
-        self._memory = None  # the shared mapping the recorder's logs are in (log_memory)
-        self._log = None  # (names, logs, edge_log, layout message) once attach_log has them in _memory
-        self._row_head = np.array([_ROW, 0.0, 0.0, 0.0])
+        self._log = None  # (names, logs, edge_log, table) once attach_log has them
         self.stats: dict = {}
 
     # ---- parent ---------------------------------------------------------------------------------
-    def log_memory(self, nbytes: int):
-        """Shared memory for the run's logs (the recorder asks before the child is forked): the child
-        reads the rows where they are written."""
-        if self.pid is not None or nbytes <= 0:
-            return None
-        self._memory = mmap.mmap(-1, nbytes)  # anonymous and shared; pages are backed once touched
-        return self._memory
+    rows_together = True  # the recorder keeps its logs as one row table: a row goes over in one copy
 
-    def attach_log(self, logs: dict, edge_log) -> None:
-        """The recorder's logs: rows are then handed on by index (logged) if they are in log_memory's
-        mapping, else copied (frame)."""
-        arrays = list(logs.values()) + [edge_log]
-        offsets = None
-        if self._memory is not None:
-            base = np.frombuffer(self._memory, dtype=np.uint8).ctypes.data
-            offsets = [a.ctypes.data - base for a in arrays]
-            if not all(0 <= o and o + a.nbytes <= len(self._memory) and a.flags.c_contiguous
-                       for o, a in zip(offsets, arrays)):
-                offsets = None
-        names = list(logs)
-        lay = None
-        if offsets is not None:
-            lay = pickle.dumps((names, [a.shape for a in arrays], offsets), protocol=pickle.HIGHEST_PROTOCOL)
-        self._log = (names, logs, edge_log, lay)
-        if lay is not None and self._w is not None:
-            self._send_log_layout()
-
-    def _send_log_layout(self) -> None:
-        lay = self._log[3]
-        _write_all(self._w, np.array([_LOG, len(lay), 0.0, 0.0]).tobytes() + lay)
+    def attach_log(self, logs: dict, edge_log, table=None) -> None:
+        """The recorder's logs (and their row table: row i of every log, then of the edge log, as one
+        row): each logged row is then copied into the ring whole."""
+        self._log = (list(logs), logs, edge_log, table)
 
     def logged(self, i: int, t_s: float) -> None:
         """Row i of the attached logs is whole (its time t_s)."""
-        if self._broken or self._w is None:
-            return
-        names, logs, edge_log, lay = self._log
-        if lay is None:
+        names, logs, edge_log, table = self._log
+        if table is None or self._broken or self._w is None or self._slots is None:
             self.frame(t_s, {name: logs[name][i] for name in names}, edge_log[i])
             return
-        head = self._row_head
-        head[1], head[2], head[3] = i, t_s, time.perf_counter()
         try:
+            slots = self._slots
+            k = len(slots)
+            if self._put - int(self._taken[0]) >= k:
+                self._wait_ring(k - 1)
+            np.copyto(slots[self._put % k], table[i])
+            head = self._head
+            head[1], head[2], head[3] = self._put % k, t_s, time.perf_counter()
+            self._put += 1
             os.write(self._w, head)  # 32 bytes: one atomic write into a pipe
         except BrokenPipeError:
             self._broken = True
@@ -210,38 +311,30 @@ class ChildOutputs:
                 f.flush()
             except (AttributeError, ValueError, OSError):
                 pass
-        # the ring: anonymous and shared, so the forked child sees the parent's writes (pages are only
-        # backed once touched); the first 8 bytes count the frames the child has taken out of it
-        ring = mmap.mmap(-1, RING_BYTES + 8)
-        self._ring = ring
-        self._taken = np.frombuffer(ring, dtype=np.int64, count=1)
-        pid = os.fork()
-        if pid == 0:  # the child: never returns into the parent's code
-            code = 1
+        # the ring: shared memory by file descriptor (the child maps the same pages); the first 8 bytes
+        # count the frames the child has taken out of it
+        ring_fd = os.memfd_create("dcfsim-live-ring", getattr(os, "MFD_CLOEXEC", 1))
+        try:
+            os.ftruncate(ring_fd, RING_BYTES + 8)
+            self._ring = mmap.mmap(ring_fd, RING_BYTES + 8)
+            self._taken = np.frombuffer(self._ring, dtype=np.int64, count=1)
             try:
-                signal.signal(signal.SIGINT, signal.SIG_IGN)
-                signal.signal(signal.SIGTERM, signal.SIG_DFL)
-                for fd in list(_open_fds) + [w_data, r_back]:
-                    try:
-                        os.close(fd)
-                    except OSError:
-                        pass
-                code = _child(self.outputs, meta, r_data, w_back, self.speed, self._out, ring, self._memory)
-            except SystemExit:
-                code = 0
-            except BaseException:  # noqa: BLE001 - the child reports and exits, whatever happened
-                try:
-                    import traceback
-
-                    traceback.print_exc()
-                except BaseException:  # noqa: BLE001
-                    pass
-            finally:
-                os._exit(code)
+                err_fd = sys.stderr.fileno()
+            except (AttributeError, ValueError, OSError):
+                err_fd = 2
+            inner = pickle.dumps((self.outputs, meta, self.speed, len(self._ring), os.getpid()),
+                                 protocol=pickle.HIGHEST_PROTOCOL)
+            payload = pickle.dumps((list(sys.path), inner), protocol=pickle.HIGHEST_PROTOCOL)
+            pid = _Server.get().spawn(payload, [r_data, w_back, ring_fd, err_fd])
+        except BaseException:
+            for fd in (r_data, w_data, r_back, w_back):
+                os.close(fd)
+            raise
+        finally:
+            os.close(ring_fd)
         os.close(r_data)
         os.close(w_back)
         self.pid, self._w, self._r = pid, w_data, r_back
-        _open_fds.update((w_data, r_back))
         atexit.register(self._kill)
         try:
             reply = _recv_msg(r_back)
@@ -256,8 +349,9 @@ class ChildOutputs:
                                + (f": {reply[1]}" if reply is not None else ""))
         for o, attrs in zip(self.outputs, reply[1]):
             _set_attrs(o, attrs)
-        if self._log is not None and self._log[3] is not None:
-            self._send_log_layout()
+        if self._log is not None and self._log[3] is not None:  # the ring's layout for the log's rows
+            names, logs, edge_log, _ = self._log
+            self._layout({name: logs[name][0] for name in names}, edge_log[0])
 
     def _layout(self, rows: dict, edge_error_rad) -> None:
         names = list(rows)
@@ -342,7 +436,6 @@ class ChildOutputs:
         try:
             if self._w is not None:
                 os.close(self._w)
-                _open_fds.discard(self._w)
                 self._w = None
             reply = _recv_msg(self._r, CLOSE_TIMEOUT_S)
             if reply is None:
@@ -352,15 +445,15 @@ class ChildOutputs:
                 for o, attrs in zip(self.outputs, reply[1]):
                     _set_attrs(o, attrs)
                 self.stats = reply[2]
-                # the child has closed everything and is exiting: the run does not wait for the kernel
-                # to take down its copy of the run's memory (5-15 ms at 100 aircraft); a thread reaps it
+                # the child has closed everything and is exiting: the run does not wait for it to be
+                # gone; a thread sees it go (and kills it if it is still there after EXIT_TIMEOUT_S)
                 pid, self.pid = self.pid, None
                 threading.Thread(target=_reap, args=(pid,), name="live-reap", daemon=True).start()
         finally:
             self._kill()
 
     def _kill(self) -> None:
-        """Stop the child now (if it still runs) and reap it; close the parent's pipe ends."""
+        """Stop the child now (if it still runs); close the parent's pipe ends."""
         atexit.unregister(self._kill)
         for name in ("_w", "_r"):
             fd = getattr(self, name)
@@ -369,32 +462,25 @@ class ChildOutputs:
                     os.close(fd)
                 except OSError:
                     pass
-                _open_fds.discard(fd)
                 setattr(self, name, None)
         pid, self.pid = self.pid, None
-        if pid is None:
-            return
-        try:
-            if os.waitpid(pid, os.WNOHANG) == (0, 0):
-                os.kill(pid, signal.SIGKILL)
-                os.waitpid(pid, 0)
-        except ChildProcessError:
-            pass
-        except OSError:
-            pass
+        if pid is not None:
+            try:
+                os.kill(pid, signal.SIGKILL)  # the server reaps it
+            except OSError:  # gone already
+                pass
 
 
 def _reap(pid: int) -> None:
-    """Wait for a child that said it closed to exit (killed after EXIT_TIMEOUT_S)."""
+    """Wait for a child that said it closed to be gone (killed after EXIT_TIMEOUT_S)."""
     end = time.monotonic() + EXIT_TIMEOUT_S
+    while time.monotonic() < end:
+        if not _alive(pid):
+            return
+        time.sleep(0.002)
     try:
-        while time.monotonic() < end:
-            if os.waitpid(pid, os.WNOHANG) != (0, 0):
-                return
-            time.sleep(0.002)
         os.kill(pid, signal.SIGKILL)
-        os.waitpid(pid, 0)
-    except OSError:  # reaped elsewhere, or gone
+    except OSError:
         pass
 
 
@@ -407,11 +493,43 @@ def _set_attrs(o, attrs: dict) -> None:
 
 
 # ---- child ----------------------------------------------------------------------------------------
-def _child(outputs, meta, r: int, w: int, speed: float, out, ring=None, memory=None) -> int:
-    ppid = os.getppid()
+def _child_main(payload: bytes, fds: list[int]) -> int:
+    """The output process (a fork of the output server): the run's stderr, Ctrl-C left to the run,
+    the ring mapped, the outputs unpickled (with the run's import path), then served until the pipe
+    closes."""
+    r, w, ring_fd, err_fd = fds
+    os.dup2(err_fd, 2)
+    os.close(err_fd)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    try:
+        path, inner = pickle.loads(payload)  # the run's import path first: the outputs' classes are found on it
+        sys.path[:0] = [x for x in path if x not in sys.path]
+        outputs, meta, speed, ring_bytes, parent = pickle.loads(inner)
+    except Exception as err:  # noqa: BLE001 - said in the parent, as an open error
+        _send_msg(w, ("failed", RuntimeError(f"live: the output process cannot take the outputs: {err}")))
+        return 0
+    ring = mmap.mmap(ring_fd, ring_bytes)
+    os.close(ring_fd)
+    try:
+        return _child(outputs, meta, r, w, speed, None, ring, parent)
+    finally:
+        sys.stderr.flush()
 
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # there, and not ours to signal
+        return True
+    return True
+
+
+def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) -> int:
     def idle():
-        if os.getppid() != ppid:  # the parent is gone (its pipe end was held elsewhere)
+        if not _alive(parent):  # the parent is gone (its pipe end was held elsewhere)
             raise SystemExit(0)
 
     opened = []
@@ -439,7 +557,6 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring=None, memory=N
     peek = np.empty(_HEADER)
     peek_view = memoryview(peek).cast("B")
     buf = rows = err_view = slots = None  # the ring's or the pipe's frames: a (HOLD_FRAMES, total) batch
-    log = None  # the run's logs in shared memory: (rows by name, edge log)
     taken = np.frombuffer(ring, dtype=np.int64, count=1) if ring is not None else None
     try:
         origin = M.origin(meta)
@@ -502,17 +619,10 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring=None, memory=N
             elif _read_exact(r, head_view.nbytes, head_view, idle, empty) is None:
                 break
             kind, size = head[0], int(head[1])
-            if kind in (_LAYOUT, _LOG):
+            if kind == _LAYOUT:
                 lay = _read_exact(r, size, idle=idle)
                 if lay is None:
                     break
-                if kind == _LOG:
-                    names, shapes, offsets = pickle.loads(bytes(lay))
-                    arrays = [np.frombuffer(memory, dtype=float, count=int(np.prod(sh)), offset=o).reshape(sh)
-                              for sh, o in zip(shapes, offsets)]
-                    log = (dict(zip(names, arrays[:-1])), arrays[-1])
-                    geo = origin is not None and all(k in log[0] for k in ("east_m", "north_m", "up_m"))
-                    continue
                 names, sizes, n_edges, n_slots = pickle.loads(bytes(lay))
                 total = sum(sizes) + n_edges
                 buf = np.empty((HOLD_FRAMES, total))
@@ -529,17 +639,7 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring=None, memory=N
             # a frame: it and the frames of its kind waiting after it are one batch
             t_batch[0], h_batch[0] = head[2], head[3]
             n = 1
-            if kind == _ROW and log is not None:
-                first = size
-                while n < HOLD_FRAMES and next_header():
-                    if peek[0] != _ROW or int(peek[1]) != first + n:
-                        have = True
-                        break
-                    t_batch[n], h_batch[n] = peek[2], peek[3]
-                    n += 1
-                batch_rows = {name: v[first:first + n] for name, v in log[0].items()}
-                edges = log[1][first:first + n]
-            elif kind == _SLOT and slots is not None and 0 <= size < len(slots):
+            if kind == _SLOT and slots is not None and 0 <= size < len(slots):
                 np.copyto(buf[0], slots[size])
                 while n < HOLD_FRAMES and next_header():
                     if peek[0] != _SLOT or not 0 <= int(peek[1]) < len(slots):
