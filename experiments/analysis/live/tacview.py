@@ -41,6 +41,7 @@ _FIRST_WAYPOINT = 0x10001
 
 _DIGIT_PAIRS = np.frombuffer(b"".join(b"%02d" % i for i in range(100)) + b".\0", dtype=np.uint16)  # 100: the point
 _INT_DIGITS = 6  # the fixed-point formatter's integer digits (larger numbers take the % template)
+_MARK = "\x01"  # leads each frame's copy of the template in frames()' stacked formatter
 FIXED_POINT_FROM = 200  # numbers in a frame from which FixedPointText is cheaper than the template (~25 aircraft)
 
 
@@ -217,6 +218,9 @@ class TacviewOutput:
         self._fixed = FixedPointText(self._template) if len(order) + sum(len(x) for x in nbrs) >= FIXED_POINT_FROM \
             else None
         self._n_edge_terms = sum(len(x) for x in nbrs)
+        self._stacked: dict[int, FixedPointText] = {}  # frames() formatters by frame count
+        if _MARK in self._template:
+            raise ValueError("an aircraft id or name with a \\x01 byte")
         # values: 7 per aircraft then the signed incident edge errors; the template reads them aircraft by aircraft
         flat, j = [], 7 * n
         for k in range(n):
@@ -229,31 +233,53 @@ class TacviewOutput:
         self._nbrs = nbrs
 
     def _values(self, rows: dict[str, np.ndarray], edge_error_rad) -> np.ndarray:
+        """The frame's numbers in template order: (m,) from (n,) rows, or (K, m) from (K, n) rows (the
+        same operations element by element, so a frame's numbers do not depend on K)."""
         lat0, lon0, _ = self.origin
         lat, lon, alt = M.geodetic(rows, self.origin)
+        lead = np.shape(lat)[:-1]
         pitch = rows.get("pitch_rad")
         yaw = rows.get("yaw_rad", rows.get("heading_rad"))
-        base = np.empty((self.n, 7))
-        base[:, 0] = lon - lon0
-        base[:, 1] = lat - lat0
-        base[:, 2] = alt
-        base[:, 3] = np.degrees(rows["bank_rad"])
-        base[:, 4] = 0.0 if pitch is None else np.degrees(pitch)
-        base[:, 5] = compass_deg(yaw)
-        base[:, 6] = rows["radius_cmd_m"] if "radius_cmd_m" in rows else np.nan
-        err = np.degrees(np.asarray(edge_error_rad, dtype=float)[self._edge_idx] * self._edge_sign) \
-            if self._n_edge_terms else np.empty(0)
-        return np.concatenate([base.ravel(), err])[self._order]
+        base = np.empty(lead + (self.n, 7))
+        base[..., 0] = lon - lon0
+        base[..., 1] = lat - lat0
+        base[..., 2] = alt
+        base[..., 3] = np.degrees(rows["bank_rad"])
+        base[..., 4] = 0.0 if pitch is None else np.degrees(pitch)
+        base[..., 5] = compass_deg(yaw)
+        base[..., 6] = rows["radius_cmd_m"] if "radius_cmd_m" in rows else np.nan
+        err = np.degrees(np.asarray(edge_error_rad, dtype=float)[..., self._edge_idx] * self._edge_sign) \
+            if self._n_edge_terms else np.empty(lead + (0,))
+        return np.concatenate([base.reshape(lead + (7 * self.n,)), err], axis=-1)[..., self._order]
 
     def _frame_text(self, t_s: float, v: np.ndarray) -> str:
         return self._frame_bytes(t_s, v).decode()
 
     def _frame_bytes(self, t_s: float, v: np.ndarray) -> bytes:
-        head = f"#{t_s:.2f}\n".encode()
+        return f"#{t_s:.2f}\n".encode() + self._body(v)
+
+    def _body(self, v: np.ndarray) -> bytes:
+        """A frame's text after its `#t` line."""
         if np.isfinite(v).all():
             body = self._fixed(v) if self._fixed is not None else None
-            return head + (body if body is not None else (self._template % tuple(v.tolist())).encode())
-        return head + self._frame_text_partial(v).encode()
+            return body if body is not None else (self._template % tuple(v.tolist())).encode()
+        return self._frame_text_partial(v).encode()
+
+    def _bodies(self, v: np.ndarray) -> list[bytes]:
+        """_body of each row of v (K, m); the rows of finite numbers through one FixedPointText over
+        K' stacked copies of the template (each copy led by _MARK, where the text is cut)."""
+        out: list[bytes | None] = [None] * len(v)
+        if self._fixed is not None:
+            fin = np.flatnonzero(np.isfinite(v).all(axis=1))
+            if len(fin):
+                f = self._stacked.get(len(fin))
+                if f is None:
+                    f = self._stacked[len(fin)] = FixedPointText((_MARK + self._template) * len(fin))
+                text = f((v if len(fin) == len(v) else v[fin]).ravel())
+                if text is not None:  # else a number of 10**6 or more: frame by frame below
+                    for j, b in zip(fin.tolist(), text.split(_MARK.encode())[1:]):
+                        out[j] = b
+        return [b if b is not None else self._body(x) for b, x in zip(out, v)]
 
     def _frame_text_partial(self, v: np.ndarray) -> str:
         """A frame with non-finite values: an aircraft without a position is left out, a missing
@@ -423,6 +449,33 @@ class TacviewOutput:
             if c.sock.fileno() in self._clients:
                 self._queue(c, data)
         self.frames_sent += 1
+
+    def frames(self, t_s: np.ndarray, rows: dict[str, np.ndarray], edge_error_rad: np.ndarray) -> None:
+        """K logged frames at once: t_s (K,), rows name -> (K, n), edge_error_rad (K, E) (rows may hold
+        meta.GEODETIC -> (origin, (lat, lon, alt)) with (K, n) arrays). The stream is byte for byte
+        that of K frame() calls in order under the current `hold`. The sockets are served once, before
+        the frames (a handshake that arrives during them counts from the next call)."""
+        self._serve()
+        t = np.asarray(t_s, dtype=float).reshape(-1).tolist()
+        if not t:
+            return
+        v = self._values(rows, edge_error_rad)  # a new (K, m) array: nothing of the caller's is kept
+        self._last = (t[-1], v[-1].copy())
+        live = [c for c in self._clients.values() if c.live]
+        if not live:
+            return
+        parts = []
+        for x, body in zip(t, self._bodies(v)):
+            parts.append(f"#{x:.2f}\n".encode())
+            if not self._started:  # the clients from the start get the objects with the first frame
+                parts.append(self._decl.encode())
+                self._started = True
+            parts.append(body)
+        data = b"".join(parts)
+        for c in live:
+            if c.sock.fileno() in self._clients:
+                self._queue(c, data)
+        self.frames_sent += len(t)
 
     def close(self) -> None:
         if self._server is None:
