@@ -65,14 +65,15 @@ def _run(cfg):
 
 def _spoil(cols, t):
     """Frames a diverged aircraft gives: NaN positions for some aircraft, a NaN attitude, in the third
-    batch (frames 4-19) among finite frames; a height of 10**7 m (too large for the fixed-point text) in
-    the fourth."""
+    batch (frames 4-19) among finite frames and at the start of the fifth (36-50); a height of 10**7 m
+    (too large for the fixed-point text) in the fourth."""
     n = cols["east_m"].shape[1]
     cols["east_m"][5, [0, n - 1]] = np.nan
     cols["north_m"][6, n // 2] = np.inf
     cols["bank_rad"][7, 1] = np.nan
     cols["east_m"][10:13, 1] = np.nan  # three frames in a row
     cols["up_m"][25, 0] = 1e7
+    cols["north_m"][36:38, n - 2] = np.nan
 
 
 def _sizes(k, lead):
@@ -132,7 +133,7 @@ def _batched(meta, t, cols, err, geodetic, join_after, lead):
 @pytest.mark.parametrize("case", ["fleet100", "imav2017"])
 def test_frames_in_batches_send_the_bytes_of_frame_by_frame(case):
     if case == "fleet100":
-        cfg, geodetic, lead = parse_config(fleet_config(100, 3.0)), True, (1, 3, 16)
+        cfg, geodetic, lead = parse_config(fleet_config(100, 5.0)), True, (1, 3, 16)
     else:  # the objects inserted in a batch of 3
         cfg, geodetic, lead = load_config(CONFIGS / "imav2017.yaml", ["duration_s=20"]), False, (3, 1, 16)
     meta, t, cols, err = _run(cfg)

@@ -218,7 +218,7 @@ class TacviewOutput:
         self._fixed = FixedPointText(self._template) if len(order) + sum(len(x) for x in nbrs) >= FIXED_POINT_FROM \
             else None
         self._n_edge_terms = sum(len(x) for x in nbrs)
-        self._stacked: dict[int, FixedPointText] = {}  # frames() formatters by frame count
+        self._stacked: dict[int, FixedPointText] = {}  # frames() formatters by frame count (powers of 2)
         if _MARK in self._template:
             raise ValueError("an aircraft id or name with a \\x01 byte")
         # values: 7 per aircraft then the signed incident edge errors; the template reads them aircraft by aircraft
@@ -266,19 +266,24 @@ class TacviewOutput:
         return self._frame_text_partial(v).encode()
 
     def _bodies(self, v: np.ndarray) -> list[bytes]:
-        """_body of each row of v (K, m); the rows of finite numbers through one FixedPointText over
-        K' stacked copies of the template (each copy led by _MARK, where the text is cut)."""
+        """_body of each row of v (K, m); the rows of finite numbers by FixedPointTexts over 2**j stacked
+        copies of the template (each copy led by _MARK, where the text is cut), the largest first (13
+        rows: 8, 4, 1), so that a run builds at most log2(K) + 1 of them."""
         out: list[bytes | None] = [None] * len(v)
         if self._fixed is not None:
             fin = np.flatnonzero(np.isfinite(v).all(axis=1))
-            if len(fin):
-                f = self._stacked.get(len(fin))
+            i = 0
+            while i < len(fin):
+                k = 1 << ((len(fin) - i).bit_length() - 1)
+                f = self._stacked.get(k)
                 if f is None:
-                    f = self._stacked[len(fin)] = FixedPointText((_MARK + self._template) * len(fin))
-                text = f((v if len(fin) == len(v) else v[fin]).ravel())
+                    f = self._stacked[k] = FixedPointText((_MARK + self._template) * k)
+                rows = fin[i:i + k]
+                text = f((v[rows[0]:rows[0] + k] if rows[-1] - rows[0] == k - 1 else v[rows]).ravel())
                 if text is not None:  # else a number of 10**6 or more: frame by frame below
-                    for j, b in zip(fin.tolist(), text.split(_MARK.encode())[1:]):
+                    for j, b in zip(rows.tolist(), text.split(_MARK.encode())[1:]):
                         out[j] = b
+                i += k
         return [b if b is not None else self._body(x) for b, x in zip(out, v)]
 
     def _frame_text_partial(self, v: np.ndarray) -> str:
