@@ -148,7 +148,10 @@ class TacviewOutput:
     """A LiveOutput serving Tacview's real-time telemetry protocol on host:port (TCP).
 
     wait_for_clients: open() waits (up to wait_timeout_s) until that many clients have done the
-    handshake, so that a viewer started first sees the run from its first frame. The server accepts
+    handshake, so that a viewer started first sees the run from its first frame. With defer_open
+    (the output process sets it) open() only listens, and finish_open() prepares the frame text and
+    waits for the viewers afterwards: the run starts meanwhile, and its frames wait in the output
+    process. The server accepts
     any password hash (it has no password). `port` is the bound port after open() (useful with 0).
     """
 
@@ -157,6 +160,8 @@ class TacviewOutput:
                  flush_timeout_s: float = 5.0, out=None):
         self.host, self.port = host, int(port)
         self.wait_for_clients, self.wait_timeout_s = int(wait_for_clients), float(wait_timeout_s)
+        self.defer_open = False
+        self._meta = None  # what open() left for finish_open() (defer_open)
         self.host_name = host_name
         self.max_backlog_bytes = int(max_backlog_bytes)
         self.flush_timeout_s = float(flush_timeout_s)
@@ -308,7 +313,6 @@ class TacviewOutput:
 
     # ---- serving --------------------------------------------------------------------------------
     def open(self, meta: dict) -> None:
-        self._prepare(meta)
         family = socket.AF_INET6 if ":" in self.host else socket.AF_INET
         srv = socket.socket(family, socket.SOCK_STREAM)
         srv.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
@@ -324,6 +328,16 @@ class TacviewOutput:
         self.port = srv.getsockname()[1]
         self._sel = selectors.DefaultSelector()
         self._sel.register(srv, selectors.EVENT_READ, None)
+        self._meta = meta
+        if not self.defer_open:
+            self.finish_open()
+
+    def finish_open(self) -> None:
+        """The frame text's templates, then wait until wait_for_clients clients have done the
+        handshake (at most wait_timeout_s)."""
+        if self._meta is not None:
+            self._prepare(self._meta)
+            self._meta = None
         if self.wait_for_clients > 0:
             end = time.monotonic() + self.wait_timeout_s
             while self._live_count() < self.wait_for_clients and time.monotonic() < end:

@@ -25,6 +25,7 @@ the child is dropped with one line and the run goes on; so does the run if the c
 from __future__ import annotations
 
 import atexit
+import gc
 import mmap
 import os
 import pickle
@@ -102,8 +103,7 @@ class _Server:
         """A forked output process with these fds (its 0, 1, 2, 3: data, back, ring, stderr); its pid."""
         with self._lock:
             self.sock.settimeout(SERVER_START_TIMEOUT_S)
-            socket.send_fds(self.sock, [struct.pack("<Q", len(payload))], fds)
-            self.sock.sendall(payload)
+            _send_request(self.sock, payload, fds)
             got = b""
             while len(got) < 8:
                 chunk = self.sock.recv(8 - len(got))
@@ -129,41 +129,59 @@ def prestart() -> None:
         _Server.get()
 
 
+def _recv_request(sock: socket.socket):
+    """(payload, fds) of one request (8-byte length with the fds, then the payload), or None at its end."""
+    try:
+        msg, fds, _, _ = socket.recv_fds(sock, 8, 8)
+    except OSError:
+        return None
+    if not msg:
+        return None
+    while len(msg) < 8:
+        more = sock.recv(8 - len(msg))
+        if not more:
+            return None
+        msg += more
+    n = struct.unpack("<Q", msg)[0]
+    payload = bytearray()
+    while len(payload) < n:
+        chunk = sock.recv(min(n - len(payload), 1 << 20))
+        if not chunk:
+            return None
+        payload += chunk
+    return bytes(payload), fds
+
+
+def _send_request(sock: socket.socket, payload: bytes, fds: list[int]) -> None:
+    socket.send_fds(sock, [struct.pack("<Q", len(payload))], fds)
+    sock.sendall(payload)
+
+
 def _server_main(fd: int) -> None:
-    """The output server's loop (in its own interpreter)."""
+    """The output server's loop (in its own interpreter). It keeps one output process forked ahead,
+    waiting for its request: a run's request is handed to it at once, and the next one is forked
+    while the run goes on (the fork is off the run's path)."""
     import importlib
     import traceback
 
     signal.signal(signal.SIGCHLD, signal.SIG_IGN)  # children are reaped by the kernel
     for name in PRELOAD:
         importlib.import_module(name)
+    gc.freeze()  # what is imported stays out of the children's collections: their pages stay shared
     sock = socket.socket(fileno=fd)
-    while True:
-        try:
-            msg, fds, _, _ = socket.recv_fds(sock, 8, 8)
-        except OSError:
-            break
-        if not msg:
-            break
-        while len(msg) < 8:
-            more = sock.recv(8 - len(msg))
-            if not more:
-                return
-            msg += more
-        n = struct.unpack("<Q", msg)[0]
-        payload = bytearray()
-        while len(payload) < n:
-            chunk = sock.recv(min(n - len(payload), 1 << 20))
-            if not chunk:
-                return
-            payload += chunk
+
+    def fork_ahead():
+        ours, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_STREAM)
         pid = os.fork()
-        if pid == 0:  # the output process: never returns into the server's loop
+        if pid == 0:  # the output process: waits for its request, never returns into the server's loop
             code = 1
             try:
                 sock.close()
+                ours.close()
                 signal.signal(signal.SIGCHLD, signal.SIG_DFL)
-                code = _child_main(bytes(payload), fds)
+                request = _recv_request(theirs)  # None: the server ended before a run came
+                theirs.close()
+                code = _child_main(*request) if request is not None else 0
             except SystemExit:
                 code = 0
             except BaseException:  # noqa: BLE001 - the child reports and exits, whatever happened
@@ -173,12 +191,30 @@ def _server_main(fd: int) -> None:
                     pass
             finally:
                 os._exit(code)
+        theirs.close()
+        return pid, ours
+
+    ahead = fork_ahead()
+    while True:
+        request = _recv_request(sock)
+        if request is None:
+            break
+        payload, fds = request
+        pid, to_child = ahead
+        try:
+            _send_request(to_child, payload, fds)
+        except OSError:  # the process forked ahead is gone: fork one for this request
+            to_child.close()
+            pid, to_child = fork_ahead()
+            _send_request(to_child, payload, fds)
+        to_child.close()
         for f in fds:
             os.close(f)
         try:
             sock.sendall(struct.pack("<q", pid))
         except OSError:
             break
+        ahead = fork_ahead()
 
 
 def _write_all(fd: int, data) -> None:
@@ -241,8 +277,8 @@ def _recv_msg(fd: int, timeout_s: float | None = None):
 
 def _public(out) -> dict:
     """An output's public plain attributes (ports, counters): what the parent's copy is told."""
-    return {k: v for k, v in vars(out).items()
-            if not k.startswith("_") and isinstance(v, (bool, int, float, str)) and not isinstance(v, np.generic)}
+    return {k: v for k, v in vars(out).items() if not k.startswith("_") and k != "defer_open"
+            and isinstance(v, (bool, int, float, str)) and not isinstance(v, np.generic)}
 
 
 class ChildOutputs:
@@ -535,6 +571,8 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
     opened = []
     try:
         for o in outputs:
+            if hasattr(o, "defer_open"):  # what can wait (templates, viewers) is done once the run is told
+                o.defer_open = True
             o.open(meta)
             opened.append(o)
     except BaseException as err:  # noqa: BLE001 - raised again in the parent
@@ -547,8 +585,16 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
         _send_msg(w, ("failed", err))
         return 0
     _send_msg(w, ("opened", [_public(o) for o in outputs]))
-    os.set_blocking(r, False)
     live = list(outputs)
+    for o in outputs:
+        if getattr(o, "defer_open", False):
+            o.defer_open = False  # as the parent's copy has it
+            try:
+                o.finish_open()
+            except Exception as e:  # noqa: BLE001 - one output failing never stops the run
+                live.remove(o)
+                print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr, flush=True)
+    os.set_blocking(r, False)
     for o in live:
         if hasattr(o, "hold"):
             o.hold = False  # a batch is sent whole at the end of the call
