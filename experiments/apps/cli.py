@@ -191,6 +191,10 @@ def _unknown_format(name: str) -> str | None:
 
 
 def cmd_run(args) -> int:
+    if args.live:  # the live output server starts now, while the config is read and the run built
+        from experiments.analysis.live.worker import prestart
+
+        prestart()
     for name in args.exports:
         if (bad := _unknown_format(name)) is not None:
             print(f"dcfsim: error: --export {bad}", file=sys.stderr)
