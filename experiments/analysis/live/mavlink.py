@@ -191,6 +191,60 @@ class FrameGroup:
         return self.parts
 
 
+
+class FrameGroups:
+    """FrameGroup over several frames at once (up to `cap`, grown on demand by the caller): row p of
+    `buf` (frames, group bytes) is frame p's group, laid out as FrameGroup's; `blocks[k]` is type k's
+    frames as (frames, systems). seal(P, seq, ms) fills the first P rows' sequence numbers and
+    checksums. The checksum is FrameGroup's affine map, split by what varies: the header bytes but
+    the sequence number are fixed per system, time_boot_ms (the payload's first field when there is
+    one) per frame; only the rest of the payload goes through the gather over every message."""
+
+    def __init__(self, packers: list[FleetPacker], sysid: np.ndarray, cap: int):
+        n = len(sysid)
+        self.n, self.cap = n, cap
+        self.group_bytes = n * sum(p.size for p in packers)
+        self.buf = np.zeros((cap, self.group_bytes), dtype=np.uint8)
+        self.blocks, self.spans, self._types = [], [], []
+        pos = 0
+        for p in packers:
+            raw = self.buf[:, pos:pos + n * p.size]
+            f = raw.view(p.frame)  # (cap, n)
+            f["stx"], f["len"], f["sys"], f["comp"], f["msgid"] = STX_V1, p.plen, sysid, COMPONENT_ID, p.cls.id
+            self.blocks.append(f)
+            self.spans.append((pos, pos + n * p.size, p.size))
+            flat = p._crc.flat  # position j of the checksummed bytes is frame byte j + 1
+            head = raw[0].reshape(n, p.size)
+            c_sys = np.zeros(n, dtype=np.uint16)
+            for j in (0, 2, 3, 4):  # len, sys, comp, msgid (crc(0) is in position 0's table)
+                c_sys ^= flat[j * 256 + head[:, j + 1].astype(np.intp)]
+            timed = p.payload.names[0] == "time_boot_ms" and p.payload["time_boot_ms"] == np.dtype("<u4")
+            lo, hi = (10 if timed else 6), 6 + p.plen  # frame bytes checksummed message by message
+            self._types.append({
+                "f_seq": f["seq"], "ck": f["ck"], "flat": flat, "c_sys": c_sys, "seq_table": flat[256:512],
+                "bytes": raw.reshape(cap, n, p.size)[:, :, lo:hi].transpose(2, 0, 1), "timed": timed,
+                "time_off": np.arange(5, 9, dtype=np.intp) * 256,
+                "off": (np.arange(lo - 1, hi - 1, dtype=np.intp) * 256)[:, None, None],
+                "body": np.empty((hi - lo, cap, n), dtype=np.uint8), "idx": np.empty((hi - lo, cap, n), dtype=np.intp)})
+            pos += n * p.size
+
+    def seal(self, count: int, seq: np.ndarray, ms: np.ndarray) -> None:
+        """Rows 0 .. count - 1: sequence numbers seq (count, n) uint8, seq + 1, ... by type; checksums
+        (their time_boot_ms already written, ms (count,) uint32, as the checksum's per-frame part)."""
+        for k, t in enumerate(self._types):
+            s = seq + np.uint8(k)
+            t["f_seq"][:count] = s
+            body, idx = t["body"][:, :count], t["idx"][:, :count]
+            np.copyto(body, t["bytes"][:, :count])
+            np.add(body, t["off"], out=idx)
+            crc = np.bitwise_xor.reduce(t["flat"].take(idx), axis=0)
+            crc ^= t["c_sys"]
+            crc ^= t["seq_table"][s]
+            if t["timed"]:
+                tb = np.ascontiguousarray(ms, dtype="<u4").view(np.uint8).reshape(count, 4)
+                crc ^= np.bitwise_xor.reduce(t["flat"][tb + t["time_off"]], axis=1)[:, None]
+            t["ck"][:count] = crc
+
 def _clip_int(x, lo, hi, dtype):
     """Rounded, clipped to the field's range, NaN as 0 (np.clip keeps NaN; the cast would not)."""
     v = np.array(x, dtype=float)
@@ -304,6 +358,7 @@ class MavlinkOutput:
         self._hi = np.array([900000000, 1800000000, 2**31 - 1, 2**31 - 1, 32767, 32767, 32767, 35999, 359, 100],
                             dtype=float)[:, None]
         self.datagram_bytes = LOOPBACK_DATAGRAM_BYTES if _is_loopback(self.addr[0]) else DATAGRAM_BYTES
+        self._pos_groups: FrameGroups | None = None  # frames(): grown to the largest batch seen
 
     def _next_seq(self, rows) -> np.ndarray:
         s = self._seq[rows].copy()
@@ -338,6 +393,182 @@ class MavlinkOutput:
                     "time_boot_ms": ms, "name": names_j, "value": err[edge_j] * sign_j}))
         self._remember(t_s, rows)
         self._send(batches)
+
+    def frames(self, t_s: np.ndarray, rows: dict[str, np.ndarray], edge_error_rad: np.ndarray) -> None:
+        """K logged frames at once: t_s (K,), rows name -> (K, n), edge_error_rad (K, E) (rows may hold
+        meta.GEODETIC -> (origin, (lat, lon, alt)) with (K, n) arrays). The stream is byte for byte that of
+        K frame() calls in order under the current `hold`; counters move as they would. The schedules
+        and the other messages go frame by frame; the position messages of all the due frames are
+        worked out and sealed at once (FrameGroups)."""
+        t_s = np.asarray(t_s, dtype=float)
+        K = len(t_s)
+        if K == 0:
+            return
+        all_ = self._all
+        batt = [name for name in ("voltage_v", "current_a", "soc", "energy_used_j") if name in rows]
+        if "voltage_v" not in rows:
+            batt = []
+        r_cmd = rows.get("radius_cmd_m")
+        err = None
+        plan = []  # per frame: None (nothing due), else its parts, a position frame's as its index in pos
+        pos, pos_seq, pos_ms = [], [], []
+        for k in range(K):
+            t = float(t_s[k])
+            hb, due_pos, form = self._hb.due(t), self._pos.due(t), self._form.due(t)
+            if not (hb or due_pos or form):
+                plan.append(None)
+                continue
+            batches = []
+            ms = np.uint32(round(t * 1000.0) & 0xFFFFFFFF)
+            if hb:
+                batches.append(self._batch("HEARTBEAT", all_, {
+                    "type": mav.MAV_TYPE_FIXED_WING, "autopilot": mav.MAV_AUTOPILOT_PPZ, "base_mode": BASE_MODE,
+                    "custom_mode": 0, "system_status": mav.MAV_STATE_ACTIVE, "mavlink_version": 3}))
+                if batt:
+                    batches += self._battery({name: rows[name][k] for name in batt})
+            if due_pos:
+                batches.append(len(pos))
+                pos.append(k)
+                pos_seq.append(self._seq.copy())
+                pos_ms.append(ms)
+                self._seq += np.uint8(3)  # uint8: wraps at 256 as MAVLink's sequence does
+            if form:
+                u_r = r_cmd[k] - self.r_ref if r_cmd is not None else np.full(self.n, np.nan)
+                batches.append(self._batch("NAMED_VALUE_FLOAT", all_, {"time_boot_ms": ms, "name": b"u_r", "value": u_r}))
+                if err is None:
+                    err = np.asarray(edge_error_rad, dtype=float)
+                for rows_j, edge_j, sign_j, names_j in self._nvf:
+                    batches.append(self._batch("NAMED_VALUE_FLOAT", rows_j, {
+                        "time_boot_ms": ms, "name": names_j, "value": err[k][edge_j] * sign_j}))
+            plan.append(batches)
+        if pos:
+            groups = self._positions(t_s, rows, np.asarray(pos, dtype=np.intp), np.asarray(pos_seq),
+                                     np.asarray(pos_ms, dtype=np.uint32))
+        pitch = rows.get("pitch_rad")
+        self._prev = (float(t_s[-1]), rows["up_m"][-1].copy(), rows["bank_rad"][-1].copy(),
+                      None if pitch is None else pitch[-1].copy(), rows.get("yaw_rad", rows["heading_rad"])[-1].copy())
+        if pos:
+            buf, spans = groups.buf, groups.spans
+            for batches in plan:
+                if batches is not None:
+                    for j, b in enumerate(batches):
+                        if type(b) is int:
+                            row = memoryview(buf[b])
+                            batches[j:j + 1] = [(row[a:e], size) for a, e, size in spans]
+                            break
+        self._send_frames(plan)
+
+    def _positions(self, t_s, rows, pos, seq, ms) -> FrameGroups:
+        """GLOBAL_POSITION_INT, ATTITUDE and VFR_HUD of the frames pos of a batch (P of them, values over
+        (P, n)), as _position() would give them frame by frame, sealed with sequence numbers seq (P, n)."""
+        K, P, n = len(t_s), len(pos), self.n
+        take = (lambda a: a) if P == K else (lambda a: a[pos])
+        g = rows.get(M.GEODETIC)
+        if g is not None and g[0] == self.origin:
+            lat, lon, alt = (take(np.asarray(x)) for x in g[1])
+        else:
+            lat, lon, alt = M.geodetic({"east_m": take(rows["east_m"]), "north_m": take(rows["north_m"]),
+                                        "up_m": take(rows["up_m"])}, self.origin)
+        gs, crs = take(rows["groundspeed_mps"]), take(rows["course_rad"])
+        yaw_full = rows.get("yaw_rad", rows["heading_rad"])
+        yaw_enu = take(yaw_full)
+        yaw_ned = _wrap_pi(0.5 * math.pi - yaw_enu)
+        hdg_deg = np.mod(np.degrees(yaw_ned), 360.0)
+        pitch_full = rows.get("pitch_rad")
+        # rates from each frame's previous logged frame (the batch's, or _prev for the first): as _rates()
+        prev = self._prev
+        t_prev = np.concatenate(([-math.inf if prev is None else prev[0]], t_s[:-1]))[pos]
+        valid = (t_s[pos] > t_prev) if prev is not None else (t_s[pos] > t_prev) & (pos > 0)
+        dt = np.where(valid, t_s[pos] - t_prev, 1.0)[:, None]
+
+        def before(full, k):  # the (P, n) values of each due frame's previous frame
+            ext = np.empty((K + 1, n))
+            ext[0] = np.nan if prev is None or prev[k] is None else prev[k]
+            ext[1:] = full
+            return ext[pos]
+
+        up, bank = take(rows["up_m"]), take(rows["bank_rad"])
+        climb = (up - before(rows["up_m"], 1)) / dt
+        p_rate = (bank - before(rows["bank_rad"], 2)) / dt
+        r_rate = -_wrap_pi(yaw_enu - before(yaw_full, 4)) / dt
+        invalid = ~valid
+        climb[invalid] = 0.0
+        p_rate[invalid] = 0.0
+        r_rate[invalid] = 0.0
+        if pitch_full is None:
+            pitch, q_rate = None, np.zeros((P, n))
+        else:
+            pitch = take(pitch_full)
+            q_rate = (pitch - before(pitch_full, 3)) / dt
+            q_rate[invalid | ((pos == 0) & (prev is not None and prev[3] is None))] = 0.0
+        groups = self._pos_groups
+        if groups is None or groups.cap < P:
+            groups = self._pos_groups = FrameGroups(
+                [self._p["GLOBAL_POSITION_INT"], self._p["ATTITUDE"], self._p["VFR_HUD"]], self.sysid, max(P, 16))
+        v = np.empty((10, P, n))  # the same values and roundings as _position, frame by frame
+        np.multiply(lat, 1e7, out=v[0])
+        np.multiply(lon, 1e7, out=v[1])
+        np.multiply(alt, 1e3, out=v[2])
+        np.multiply(up, 1e3, out=v[3])
+        np.multiply(gs * np.sin(crs), 100.0, out=v[4])
+        np.multiply(gs * np.cos(crs), 100.0, out=v[5])
+        np.multiply(-climb, 100.0, out=v[6])
+        np.multiply(hdg_deg, 100.0, out=v[7])
+        v[8] = hdg_deg
+        if "throttle" in rows:
+            np.multiply(take(rows["throttle"]), 100.0, out=v[9])
+        else:
+            v[9] = 0.0
+        np.rint(v, out=v)
+        np.maximum(v, self._lo[:, :, None], out=v)
+        np.minimum(v, self._hi[:, :, None], out=v)
+        np.copyto(v, 0.0, where=v != v)
+        gpi, att, vfr = (b["p"][:P] for b in groups.blocks)
+        gpi["time_boot_ms"] = ms[:, None]
+        for j, k in enumerate(("lat", "lon", "alt", "relative_alt", "vx", "vy", "vz", "hdg")):
+            gpi[k] = v[j]
+        att["time_boot_ms"] = ms[:, None]
+        att["roll"] = bank
+        att["pitch"] = 0.0 if pitch is None else pitch
+        att["yaw"] = yaw_ned
+        att["rollspeed"], att["pitchspeed"], att["yawspeed"] = p_rate, q_rate, r_rate
+        vfr["airspeed"], vfr["groundspeed"], vfr["alt"], vfr["climb"] = take(rows["airspeed_mps"]), gs, alt, climb
+        vfr["heading"], vfr["throttle"] = v[8], v[9]
+        groups.seal(P, seq, ms)
+        return groups
+
+    def _send_frames(self, plan) -> None:
+        """The frames' messages (plan: per frame None, or its batches as _send takes them) in the
+        datagrams K _send() calls would give, byte for byte: a datagram that is one piece goes as it
+        is, a held one is copied (the batch's buffers are reused)."""
+        pieces = [self._pending] if self._pending else []
+        used = len(self._pending)
+        limit = self.datagram_bytes
+        for batches in plan:
+            if batches is None:  # frame() sends nothing and flushes nothing for such a frame
+                continue
+            for f in batches:
+                if isinstance(f, tuple):
+                    data, size = f
+                else:
+                    data, size = memoryview(f.view(np.uint8)), f.dtype.itemsize
+                total = len(data)
+                self.messages_sent += total // size
+                at = 0
+                while at < total:
+                    room = (limit - used) // size * size
+                    if room == 0:
+                        self._sendto(pieces[0] if len(pieces) == 1 else b"".join(pieces))
+                        pieces, used = [], 0
+                        continue
+                    end = min(at + room, total)
+                    pieces.append(data[at:end])
+                    used += end - at
+                    at = end
+            if not self.hold and pieces:
+                self._sendto(pieces[0] if len(pieces) == 1 else b"".join(pieces))
+                pieces, used = [], 0
+        self._pending = bytearray(b"".join(pieces))
 
     def _remember(self, t_s, rows) -> None:
         pitch = rows.get("pitch_rad")
