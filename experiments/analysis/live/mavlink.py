@@ -145,6 +145,15 @@ class FleetPacker:
         ck[...] = self._crc(body)  # len .. payload; the CRC extra is in the map
         return f.copy()
 
+    def pack_bytes(self, sysid: np.ndarray, seq: np.ndarray, fields: dict) -> np.ndarray:
+        """pack()'s frames as a new (n * size,) uint8 array (a structured array copies slowly)."""
+        f, f_seq, views, ck, body = self._template(sysid)
+        f_seq[...] = seq
+        for k, v in fields.items():
+            views[k][...] = v
+        ck[...] = self._crc(body)
+        return f.view(np.uint8).copy()
+
 
 class FrameGroup:
     """MAVLink 1 frames of several message types for the same systems, in one buffer that is reused:
@@ -192,13 +201,30 @@ class FrameGroup:
 
 
 
+_PAIR_TABLES: dict[tuple[int, int, int, int], np.ndarray] = {}
+
+
+def _pair_table(crc: _AffineCrc, key: tuple, first: int, pairs: int) -> np.ndarray:
+    """The affine map's tables for byte pairs: positions first + 2j and first + 2j + 1 read as one
+    little-endian uint16 x, table j at x is L(low byte) ^ L(high byte); (pairs * 65536,), 128 KiB a pair,
+    made once a process."""
+    t = _PAIR_TABLES.get(key)
+    if t is None:
+        x = np.arange(65536)
+        by_pos = crc.flat.reshape(-1, 256)
+        t = np.concatenate([by_pos[first + 2 * j][x & 255] ^ by_pos[first + 2 * j + 1][x >> 8] for j in range(pairs)])
+        _PAIR_TABLES[key] = t
+    return t
+
+
 class FrameGroups:
-    """FrameGroup over several frames at once (up to `cap`, grown on demand by the caller): row p of
-    `buf` (frames, group bytes) is frame p's group, laid out as FrameGroup's; `blocks[k]` is type k's
-    frames as (frames, systems). seal(P, seq, ms) fills the first P rows' sequence numbers and
-    checksums. The checksum is FrameGroup's affine map, split by what varies: the header bytes but
-    the sequence number are fixed per system, time_boot_ms (the payload's first field when there is
-    one) per frame; only the rest of the payload goes through the gather over every message."""
+    """FrameGroup over several frames at once (up to `cap`; the caller makes a larger one when it needs
+    it): row p of `buf` (frames, group bytes) is frame p's group, laid out as FrameGroup's;
+    `blocks[k]` is type k's frames as (frames, systems). seal() fills the first rows' sequence numbers
+    and checksums. The checksum is FrameGroup's affine map, split by what varies: the header bytes
+    but the sequence number are fixed by system, time_boot_ms (the payload's first field, when it
+    has one) by frame, and only the rest of the payload goes through a gather over every message, a
+    byte pair at a time (tables of 65536 entries: half the gathers of a byte at a time)."""
 
     def __init__(self, packers: list[FleetPacker], sysid: np.ndarray, cap: int):
         n = len(sysid)
@@ -220,28 +246,34 @@ class FrameGroups:
                 c_sys ^= flat[j * 256 + head[:, j + 1].astype(np.intp)]
             timed = p.payload.names[0] == "time_boot_ms" and p.payload["time_boot_ms"] == np.dtype("<u4")
             lo, hi = (10 if timed else 6), 6 + p.plen  # frame bytes checksummed message by message
+            if lo % 2 or hi % 2 or p.size % 2 or pos % 2:
+                raise ValueError(f"{p.cls.msgname}: its payload is not whole byte pairs")
+            pairs = (hi - lo) // 2
+            table = _pair_table(p._crc, (5 + p.plen, p.cls.crc_extra, lo - 1, pairs), lo - 1, pairs)
+            words = raw.reshape(cap, n, p.size).view("<u2")  # (cap, n, size / 2)
+            # the gather's indices, pair j's word + 65536 j: the word goes in the low 16 bits, the rest is set here
+            idx = np.zeros((pairs, cap, n), dtype="<i8")
+            lanes = idx.view("<u2").reshape(pairs, cap, n, 4)
+            lanes[..., 1] = np.arange(pairs, dtype=np.uint16)[:, None, None]
             self._types.append({
                 "f_seq": f["seq"], "ck": f["ck"], "flat": flat, "c_sys": c_sys, "seq_table": flat[256:512],
-                "bytes": raw.reshape(cap, n, p.size)[:, :, lo:hi].transpose(2, 0, 1), "timed": timed,
+                "words": words[:, :, lo // 2:hi // 2].transpose(2, 0, 1), "table": table, "timed": timed,
                 "time_off": np.arange(5, 9, dtype=np.intp) * 256,
-                "off": (np.arange(lo - 1, hi - 1, dtype=np.intp) * 256)[:, None, None],
-                "body": np.empty((hi - lo, cap, n), dtype=np.uint8), "idx": np.empty((hi - lo, cap, n), dtype=np.intp)})
+                "idx": idx, "lane": lanes[..., 0]})
             pos += n * p.size
 
     def seal(self, count: int, seq: np.ndarray, ms: np.ndarray) -> None:
-        """Rows 0 .. count - 1: sequence numbers seq (count, n) uint8, seq + 1, ... by type; checksums
-        (their time_boot_ms already written, ms (count,) uint32, as the checksum's per-frame part)."""
+        """Rows 0 .. count - 1: sequence numbers seq (count, n) uint8, seq + 1, ... by type, then the
+        checksums (time_boot_ms, ms (count,) uint32, is the checksum's by-frame part)."""
+        tb = np.ascontiguousarray(ms, dtype="<u4").view(np.uint8).reshape(count, 4)
         for k, t in enumerate(self._types):
             s = seq + np.uint8(k)
             t["f_seq"][:count] = s
-            body, idx = t["body"][:, :count], t["idx"][:, :count]
-            np.copyto(body, t["bytes"][:, :count])
-            np.add(body, t["off"], out=idx)
-            crc = np.bitwise_xor.reduce(t["flat"].take(idx), axis=0)
+            t["lane"][:, :count] = t["words"][:, :count]
+            crc = np.bitwise_xor.reduce(t["table"].take(t["idx"][:, :count]), axis=0)
             crc ^= t["c_sys"]
             crc ^= t["seq_table"][s]
             if t["timed"]:
-                tb = np.ascontiguousarray(ms, dtype="<u4").view(np.uint8).reshape(count, 4)
                 crc ^= np.bitwise_xor.reduce(t["flat"][tb + t["time_off"]], axis=1)[:, None]
             t["ck"][:count] = crc
 
@@ -336,6 +368,9 @@ class MavlinkOutput:
                               np.asarray([nbrs[k][j][0] for k in rows], dtype=np.intp),
                               np.asarray([nbrs[k][j][2] for k in rows]),
                               np.asarray([f"dphi_{nbrs[k][j][1]}"[:10].encode() for k in rows], dtype="S10")))
+        self._in_blocks = np.zeros(self.n, dtype=np.int64)  # NAMED_VALUE_FLOATs of a system after its u_r
+        for rows_j, *_ in self._nvf:
+            self._in_blocks[rows_j] += 1
         self._hb, self._pos, self._form = _Schedule(1.0), _Schedule(self.rate_hz), _Schedule(self.formation_rate_hz)
         self._prev = None
         family = socket.AF_INET6 if ":" in self.addr[0] else socket.AF_INET
@@ -398,65 +433,86 @@ class MavlinkOutput:
         """K logged frames at once: t_s (K,), rows name -> (K, n), edge_error_rad (K, E) (rows may hold
         meta.GEODETIC -> (origin, (lat, lon, alt)) with (K, n) arrays). The stream is byte for byte that of
         K frame() calls in order under the current `hold`; counters move as they would. The schedules
-        and the other messages go frame by frame; the position messages of all the due frames are
-        worked out and sealed at once (FrameGroups)."""
+        decide frame by frame; each message type is then packed for all the frames it is due in at
+        once (the position messages in one FrameGroups), with the sequence numbers frame() would give."""
         t_s = np.asarray(t_s, dtype=float)
-        K = len(t_s)
+        K, n = len(t_s), self.n
         if K == 0:
             return
-        all_ = self._all
-        batt = [name for name in ("voltage_v", "current_a", "soc", "energy_used_j") if name in rows]
-        if "voltage_v" not in rows:
-            batt = []
-        r_cmd = rows.get("radius_cmd_m")
-        err = None
-        plan = []  # per frame: None (nothing due), else its parts, a position frame's as its index in pos
-        pos, pos_seq, pos_ms = [], [], []
+        due = np.empty((3, K), dtype=bool)
+        ms = np.empty(K, dtype=np.uint32)
+        hb_s, pos_s, form_s = self._hb, self._pos, self._form
         for k in range(K):
             t = float(t_s[k])
-            hb, due_pos, form = self._hb.due(t), self._pos.due(t), self._form.due(t)
-            if not (hb or due_pos or form):
-                plan.append(None)
-                continue
-            batches = []
-            ms = np.uint32(round(t * 1000.0) & 0xFFFFFFFF)
-            if hb:
-                batches.append(self._batch("HEARTBEAT", all_, {
-                    "type": mav.MAV_TYPE_FIXED_WING, "autopilot": mav.MAV_AUTOPILOT_PPZ, "base_mode": BASE_MODE,
-                    "custom_mode": 0, "system_status": mav.MAV_STATE_ACTIVE, "mavlink_version": 3}))
-                if batt:
-                    batches += self._battery({name: rows[name][k] for name in batt})
-            if due_pos:
-                batches.append(len(pos))
-                pos.append(k)
-                pos_seq.append(self._seq.copy())
-                pos_ms.append(ms)
-                self._seq += np.uint8(3)  # uint8: wraps at 256 as MAVLink's sequence does
-            if form:
-                u_r = r_cmd[k] - self.r_ref if r_cmd is not None else np.full(self.n, np.nan)
-                batches.append(self._batch("NAMED_VALUE_FLOAT", all_, {"time_boot_ms": ms, "name": b"u_r", "value": u_r}))
-                if err is None:
-                    err = np.asarray(edge_error_rad, dtype=float)
-                for rows_j, edge_j, sign_j, names_j in self._nvf:
-                    batches.append(self._batch("NAMED_VALUE_FLOAT", rows_j, {
-                        "time_boot_ms": ms, "name": names_j, "value": err[k][edge_j] * sign_j}))
-            plan.append(batches)
-        if pos:
-            groups = self._positions(t_s, rows, np.asarray(pos, dtype=np.intp), np.asarray(pos_seq),
-                                     np.asarray(pos_ms, dtype=np.uint32))
+            due[0, k], due[1, k], due[2, k] = hb_s.due(t), pos_s.due(t), form_s.due(t)
+            ms[k] = round(t * 1000.0) & 0xFFFFFFFF
+        hb, pos, form = due
+        plan: list = [None if not d else [] for d in due.any(axis=0)]  # per frame: None (nothing due) or its parts
+        if any(p is not None for p in plan):
+            # each system's sequence number at the start of each frame and of its position and formation messages
+            per_hb = 3 if "voltage_v" in rows else 1
+            inc = (hb * per_hb + pos * 3)[:, None] + form[:, None] * (1 + self._in_blocks)  # (K, n)
+            end = np.cumsum(inc, axis=0)
+            end += self._seq
+            start = end - inc
+            at_pos = start + (hb * per_hb)[:, None]
+            at_form = at_pos + (pos * 3)[:, None]
+            self._seq = (end[-1] & 0xFF).astype(np.uint8)
+            start, at_pos, at_form = ((x & 0xFF).astype(np.uint8) for x in (start, at_pos, at_form))
+            if hb.any():
+                self._pack_frames(plan, np.flatnonzero(hb), start, self._heartbeats(rows, np.flatnonzero(hb)))
+            if pos.any():
+                k_pos = np.flatnonzero(pos)
+                groups = self._positions(t_s, rows, k_pos, at_pos[k_pos], ms[k_pos])
+                buf, spans = groups.buf, groups.spans
+                for p, k in enumerate(k_pos):
+                    row = memoryview(buf[p])
+                    plan[k] += [(row[a:e], size) for a, e, size in spans]
+            if form.any():
+                k_form = np.flatnonzero(form)
+                self._pack_frames(plan, k_form, at_form, self._formation(rows, edge_error_rad, k_form, ms))
         pitch = rows.get("pitch_rad")
         self._prev = (float(t_s[-1]), rows["up_m"][-1].copy(), rows["bank_rad"][-1].copy(),
                       None if pitch is None else pitch[-1].copy(), rows.get("yaw_rad", rows["heading_rad"])[-1].copy())
-        if pos:
-            buf, spans = groups.buf, groups.spans
-            for batches in plan:
-                if batches is not None:
-                    for j, b in enumerate(batches):
-                        if type(b) is int:
-                            row = memoryview(buf[b])
-                            batches[j:j + 1] = [(row[a:e], size) for a, e, size in spans]
-                            break
         self._send_frames(plan)
+
+    def _heartbeats(self, rows, ks):
+        """(type, systems, fields) of the heartbeat frames ks: HEARTBEAT, and SYS_STATUS and BATTERY_STATUS
+        when the rows have the pack; fields over (frames, systems) flattened."""
+        out = [("HEARTBEAT", self._all, {
+            "type": mav.MAV_TYPE_FIXED_WING, "autopilot": mav.MAV_AUTOPILOT_PPZ, "base_mode": BASE_MODE,
+            "custom_mode": 0, "system_status": mav.MAV_STATE_ACTIVE, "mavlink_version": 3})]
+        if "voltage_v" in rows:
+            pack = {name: rows[name][ks].ravel() for name in ("voltage_v", "current_a", "soc", "energy_used_j")
+                    if name in rows}
+            sys_status, battery = self._battery_fields(pack)
+            out += [("SYS_STATUS", self._all, sys_status), ("BATTERY_STATUS", self._all, battery)]
+        return out
+
+    def _formation(self, rows, edge_error_rad, ks, ms):
+        """(type, systems, fields) of the formation frames ks: u_r of every aircraft, then a block per neighbour."""
+        F = len(ks)
+        r_cmd = rows.get("radius_cmd_m")
+        u_r = (r_cmd[ks] - self.r_ref).ravel() if r_cmd is not None else np.full(F * self.n, np.nan)
+        out = [("NAMED_VALUE_FLOAT", self._all, {"time_boot_ms": np.repeat(ms[ks], self.n), "name": b"u_r",
+                                                 "value": u_r})]
+        err = np.asarray(edge_error_rad, dtype=float)[ks]
+        for rows_j, edge_j, sign_j, names_j in self._nvf:
+            out.append(("NAMED_VALUE_FLOAT", rows_j, {
+                "time_boot_ms": np.repeat(ms[ks], len(rows_j)), "name": np.tile(names_j, F),
+                "value": (err[:, edge_j] * sign_j).ravel()}))
+        return out
+
+    def _pack_frames(self, plan, ks, seq_at, messages) -> None:
+        """Pack each (type, systems, fields) of `messages` for the frames ks at once, the j-th with
+        sequence numbers seq_at[k] + j (uint8) of its systems; add each frame's part to plan[k]."""
+        for j, (name, systems, fields) in enumerate(messages):
+            packer = self._p[name]
+            seq = seq_at[ks] if systems is self._all else seq_at[ks][:, systems]
+            f = packer.pack_bytes(np.tile(self.sysid[systems], len(ks)), (seq + np.uint8(j)).ravel(), fields)
+            data, step = memoryview(f), len(systems) * packer.size
+            for i, k in enumerate(ks):
+                plan[k].append((data[i * step:(i + 1) * step], packer.size))
 
     def _positions(self, t_s, rows, pos, seq, ms) -> FrameGroups:
         """GLOBAL_POSITION_INT, ATTITUDE and VFR_HUD of the frames pos of a batch (P of them, values over
@@ -631,28 +687,29 @@ class MavlinkOutput:
         return parts
 
     def _battery(self, rows):
-        all_ = self._all
+        sys_status, battery = self._battery_fields(rows)
+        return [self._batch("SYS_STATUS", self._all, sys_status), self._batch("BATTERY_STATUS", self._all, battery)]
+
+    @staticmethod
+    def _battery_fields(rows):
+        """SYS_STATUS's and BATTERY_STATUS's fields from the pack's rows (arrays of any one length)."""
         v = rows["voltage_v"]
-        i = rows.get("current_a", np.full(self.n, np.nan))
-        soc = rows.get("soc", np.full(self.n, np.nan))
+        i = rows.get("current_a", np.full(len(v), np.nan))
+        soc = rows.get("soc", np.full(len(v), np.nan))
         mv = _clip_int(v * 1e3, 0, 65534, np.uint16)
         ca = np.where(np.isfinite(i), _clip_int(i * 100.0, -32767, 32767, np.int16), -1).astype(np.int16)
         pct = np.where(np.isfinite(soc), _clip_int(soc * 100.0, 0, 100, np.int8), -1).astype(np.int8)
-        cells = np.full((self.n, 10), 65535, dtype=np.uint16)
+        cells = np.full((len(v), 10), 65535, dtype=np.uint16)
         cells[:, 0] = mv  # the pack's voltage in cell 0: the cells are not modelled one by one
         energy = rows.get("energy_used_j")
         present = mav.MAV_SYS_STATUS_SENSOR_BATTERY
-        return [
-            self._batch("SYS_STATUS", all_, {
-                "onboard_control_sensors_present": present, "onboard_control_sensors_enabled": present,
-                "onboard_control_sensors_health": present, "voltage_battery": mv, "current_battery": ca,
-                "battery_remaining": pct}),
-            self._batch("BATTERY_STATUS", all_, {
-                "id": 0, "battery_function": mav.MAV_BATTERY_FUNCTION_ALL, "type": mav.MAV_BATTERY_TYPE_LIPO,
-                "temperature": 32767, "voltages": cells, "current_battery": ca, "current_consumed": -1,
-                "energy_consumed": -1 if energy is None else _clip_int(energy / 100.0, -1, 2**31 - 1, np.int32),
-                "battery_remaining": pct}),
-        ]
+        return ({"onboard_control_sensors_present": present, "onboard_control_sensors_enabled": present,
+                 "onboard_control_sensors_health": present, "voltage_battery": mv, "current_battery": ca,
+                 "battery_remaining": pct},
+                {"id": 0, "battery_function": mav.MAV_BATTERY_FUNCTION_ALL, "type": mav.MAV_BATTERY_TYPE_LIPO,
+                 "temperature": 32767, "voltages": cells, "current_battery": ca, "current_consumed": -1,
+                 "energy_consumed": -1 if energy is None else _clip_int(energy / 100.0, -1, 2**31 - 1, np.int32),
+                 "battery_remaining": pct})
 
     def _send(self, batches) -> None:
         """The frame's messages in as few datagrams as fit datagram_bytes, split between messages.
