@@ -394,6 +394,8 @@ class MavlinkOutput:
                             dtype=float)[:, None]
         self.datagram_bytes = LOOPBACK_DATAGRAM_BYTES if _is_loopback(self.addr[0]) else DATAGRAM_BYTES
         self._pos_groups: FrameGroups | None = None  # frames(): grown to the largest batch seen
+        self._nvf_groups: list | None = None
+        self._hb_bytes = None
 
     def _next_seq(self, rows) -> np.ndarray:
         s = self._seq[rows].copy()
@@ -460,7 +462,10 @@ class MavlinkOutput:
             self._seq = (end[-1] & 0xFF).astype(np.uint8)
             start, at_pos, at_form = ((x & 0xFF).astype(np.uint8) for x in (start, at_pos, at_form))
             if hb.any():
-                self._pack_frames(plan, np.flatnonzero(hb), start, self._heartbeats(rows, np.flatnonzero(hb)))
+                k_hb = np.flatnonzero(hb)
+                self._heartbeat_frames(plan, k_hb, start[k_hb])
+                if "voltage_v" in rows:
+                    self._pack_frames(plan, k_hb, start + np.uint8(1), self._battery_messages(rows, k_hb))
             if pos.any():
                 k_pos = np.flatnonzero(pos)
                 groups = self._positions(t_s, rows, k_pos, at_pos[k_pos], ms[k_pos])
@@ -470,38 +475,64 @@ class MavlinkOutput:
                     plan[k] += [(row[a:e], size) for a, e, size in spans]
             if form.any():
                 k_form = np.flatnonzero(form)
-                self._pack_frames(plan, k_form, at_form, self._formation(rows, edge_error_rad, k_form, ms))
+                self._formation_frames(plan, rows, edge_error_rad, k_form, at_form[k_form], ms[k_form])
         pitch = rows.get("pitch_rad")
         self._prev = (float(t_s[-1]), rows["up_m"][-1].copy(), rows["bank_rad"][-1].copy(),
                       None if pitch is None else pitch[-1].copy(), rows.get("yaw_rad", rows["heading_rad"])[-1].copy())
         self._send_frames(plan)
 
-    def _heartbeats(self, rows, ks):
-        """(type, systems, fields) of the heartbeat frames ks: HEARTBEAT, and SYS_STATUS and BATTERY_STATUS
-        when the rows have the pack; fields over (frames, systems) flattened."""
-        out = [("HEARTBEAT", self._all, {
-            "type": mav.MAV_TYPE_FIXED_WING, "autopilot": mav.MAV_AUTOPILOT_PPZ, "base_mode": BASE_MODE,
-            "custom_mode": 0, "system_status": mav.MAV_STATE_ACTIVE, "mavlink_version": 3})]
-        if "voltage_v" in rows:
-            pack = {name: rows[name][ks].ravel() for name in ("voltage_v", "current_a", "soc", "energy_used_j")
-                    if name in rows}
-            sys_status, battery = self._battery_fields(pack)
-            out += [("SYS_STATUS", self._all, sys_status), ("BATTERY_STATUS", self._all, battery)]
-        return out
+    def _heartbeat_frames(self, plan, ks, seq) -> None:
+        """HEARTBEAT of the frames ks, sequence numbers seq (H, n): every byte but the sequence number
+        and the checksum is the same from frame to frame, and the checksum is that of sequence number
+        0 (FleetPacker's, made once) ^ the affine map's table at the sequence number's position."""
+        if self._hb_bytes is None:
+            p = self._p["HEARTBEAT"]
+            f = p.pack(self.sysid, np.zeros(self.n, dtype=np.uint8), {
+                "type": mav.MAV_TYPE_FIXED_WING, "autopilot": mav.MAV_AUTOPILOT_PPZ, "base_mode": BASE_MODE,
+                "custom_mode": 0, "system_status": mav.MAV_STATE_ACTIVE, "mavlink_version": 3})
+            self._hb_bytes = (f.view(np.uint8).reshape(self.n, p.size).copy(), f["ck"].copy(), p._crc.flat[256:512], p.size)
+        raw0, ck0, seq_table, size = self._hb_bytes
+        out = np.empty((len(ks), self.n, size), dtype=np.uint8)
+        out[...] = raw0
+        out[:, :, 2] = seq
+        out[:, :, size - 2:].view("<u2")[..., 0] = ck0 ^ seq_table[seq]
+        for i, k in enumerate(ks):
+            plan[k].append((memoryview(out[i]).cast("B"), size))
 
-    def _formation(self, rows, edge_error_rad, ks, ms):
-        """(type, systems, fields) of the formation frames ks: u_r of every aircraft, then a block per neighbour."""
+    def _battery_messages(self, rows, ks):
+        """(type, systems, fields) of SYS_STATUS and BATTERY_STATUS of the heartbeat frames ks, fields
+        over (frames, systems) flattened."""
+        pack = {name: rows[name][ks].ravel() for name in ("voltage_v", "current_a", "soc", "energy_used_j")
+                if name in rows}
+        sys_status, battery = self._battery_fields(pack)
+        return [("SYS_STATUS", self._all, sys_status), ("BATTERY_STATUS", self._all, battery)]
+
+    def _formation_frames(self, plan, rows, edge_error_rad, ks, seq, ms) -> None:
+        """NAMED_VALUE_FLOAT of the formation frames ks (sequence numbers seq (F, n) at their u_r): u_r
+        of every aircraft, then a block per neighbour, each block a FrameGroups of its systems with
+        its names set once."""
         F = len(ks)
+        if self._nvf_groups is None or self._nvf_groups[0][0].cap < F:
+            packer, cap = self._p["NAMED_VALUE_FLOAT"], max(F, 16)
+            self._nvf_groups = []
+            for systems, edge_j, sign_j, names in [(self._all, None, None, b"u_r"), *self._nvf]:
+                g = FrameGroups([packer], self.sysid[systems], cap)
+                g.blocks[0]["p"]["name"] = names
+                self._nvf_groups.append((g, systems, edge_j, sign_j))
         r_cmd = rows.get("radius_cmd_m")
-        u_r = (r_cmd[ks] - self.r_ref).ravel() if r_cmd is not None else np.full(F * self.n, np.nan)
-        out = [("NAMED_VALUE_FLOAT", self._all, {"time_boot_ms": np.repeat(ms[ks], self.n), "name": b"u_r",
-                                                 "value": u_r})]
         err = np.asarray(edge_error_rad, dtype=float)[ks]
-        for rows_j, edge_j, sign_j, names_j in self._nvf:
-            out.append(("NAMED_VALUE_FLOAT", rows_j, {
-                "time_boot_ms": np.repeat(ms[ks], len(rows_j)), "name": np.tile(names_j, F),
-                "value": (err[:, edge_j] * sign_j).ravel()}))
-        return out
+        for j, (g, systems, edge_j, sign_j) in enumerate(self._nvf_groups):
+            p = g.blocks[0]["p"]
+            p["time_boot_ms"][:F] = ms[:, None]
+            if edge_j is None:
+                p["value"][:F] = r_cmd[ks] - self.r_ref if r_cmd is not None else np.nan
+                g.seal(F, seq, ms)
+            else:
+                p["value"][:F] = err[:, edge_j] * sign_j
+                g.seal(F, seq[:, systems] + np.uint8(j), ms)
+            size = g.spans[0][2]
+            for i, k in enumerate(ks):
+                plan[k].append((memoryview(g.buf[i]), size))
 
     def _pack_frames(self, plan, ks, seq_at, messages) -> None:
         """Pack each (type, systems, fields) of `messages` for the frames ks at once, the j-th with
