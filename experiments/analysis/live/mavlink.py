@@ -220,8 +220,8 @@ def _pair_table(crc: _AffineCrc, key: tuple, first: int, pairs: int) -> np.ndarr
 class FrameGroups:
     """FrameGroup over several frames at once (up to `cap`; the caller makes a larger one when it needs
     it): row p of `buf` (frames, group bytes) is frame p's group, laid out as FrameGroup's;
-    `blocks[k]` is type k's frames as (frames, systems). seal() fills the first rows' sequence numbers
-    and checksums. The checksum is FrameGroup's affine map, split by what varies: the header bytes
+    `blocks[k]` is type k's frames as (frames, systems), `parts[p]` frame p's bytes by type, (memoryview,
+    frame size). seal() fills the first rows' sequence numbers and checksums. The checksum is FrameGroup's affine map, split by what varies: the header bytes
     but the sequence number are fixed by system, time_boot_ms (the payload's first field, when it
     has one) by frame, and only the rest of the payload goes through a gather over every message, a
     byte pair at a time (tables of 65536 entries: half the gathers of a byte at a time)."""
@@ -261,6 +261,8 @@ class FrameGroups:
                 "time_off": np.arange(5, 9, dtype=np.intp) * 256,
                 "idx": idx, "lane": lanes[..., 0]})
             pos += n * p.size
+        rows = [memoryview(r) for r in self.buf]  # parts for _send_frames, frame by frame (the buffer is reused)
+        self.parts = [[(r[a:e], size) for a, e, size in self.spans] for r in rows]
 
     def seal(self, count: int, seq: np.ndarray, ms: np.ndarray) -> None:
         """Rows 0 .. count - 1: sequence numbers seq (count, n) uint8, seq + 1, ... by type, then the
@@ -441,13 +443,10 @@ class MavlinkOutput:
         K, n = len(t_s), self.n
         if K == 0:
             return
-        due = np.empty((3, K), dtype=bool)
-        ms = np.empty(K, dtype=np.uint32)
-        hb_s, pos_s, form_s = self._hb, self._pos, self._form
-        for k in range(K):
-            t = float(t_s[k])
-            due[0, k], due[1, k], due[2, k] = hb_s.due(t), pos_s.due(t), form_s.due(t)
-            ms[k] = round(t * 1000.0) & 0xFFFFFFFF
+        ts = t_s.tolist()
+        # each schedule depends on its own calls only: one after the other decide as frame() would, interleaved
+        due = np.array([[s.due(t) for t in ts] for s in (self._hb, self._pos, self._form)], dtype=bool)
+        ms = np.array([round(t * 1000.0) & 0xFFFFFFFF for t in ts], dtype=np.uint32)
         hb, pos, form = due
         plan: list = [None if not d else [] for d in due.any(axis=0)]  # per frame: None (nothing due) or its parts
         if any(p is not None for p in plan):
@@ -469,10 +468,8 @@ class MavlinkOutput:
             if pos.any():
                 k_pos = np.flatnonzero(pos)
                 groups = self._positions(t_s, rows, k_pos, at_pos[k_pos], ms[k_pos])
-                buf, spans = groups.buf, groups.spans
-                for p, k in enumerate(k_pos):
-                    row = memoryview(buf[p])
-                    plan[k] += [(row[a:e], size) for a, e, size in spans]
+                for p, k in enumerate(k_pos.tolist()):
+                    plan[k] += groups.parts[p]
             if form.any():
                 k_form = np.flatnonzero(form)
                 self._formation_frames(plan, rows, edge_error_rad, k_form, at_form[k_form], ms[k_form])
@@ -530,9 +527,8 @@ class MavlinkOutput:
             else:
                 p["value"][:F] = err[:, edge_j] * sign_j
                 g.seal(F, seq[:, systems] + np.uint8(j), ms)
-            size = g.spans[0][2]
-            for i, k in enumerate(ks):
-                plan[k].append((memoryview(g.buf[i]), size))
+            for i, k in enumerate(ks.tolist()):
+                plan[k] += g.parts[i]
 
     def _pack_frames(self, plan, ks, seq_at, messages) -> None:
         """Pack each (type, systems, fields) of `messages` for the frames ks at once, the j-th with
@@ -592,6 +588,9 @@ class MavlinkOutput:
         if groups is None or groups.cap < P:
             groups = self._pos_groups = FrameGroups(
                 [self._p["GLOBAL_POSITION_INT"], self._p["ATTITUDE"], self._p["VFR_HUD"]], self.sysid, max(P, 16))
+            a, e, size = groups.spans[0]  # GLOBAL_POSITION_INT's frame bytes 10-25 are lat, lon, alt, relative_alt
+            frames = groups.buf[:, a:e].reshape(groups.cap, n, size)  # (int32), 26-31 vx, vy, vz (int16)
+            self._gpi_i4, self._gpi_i2 = frames[:, :, 10:26].view("<i4"), frames[:, :, 26:32].view("<i2")
         v = np.empty((10, P, n))  # the same values and roundings as _position, frame by frame
         np.multiply(lat, 1e7, out=v[0])
         np.multiply(lon, 1e7, out=v[1])
@@ -612,8 +611,9 @@ class MavlinkOutput:
         np.copyto(v, 0.0, where=v != v)
         gpi, att, vfr = (b["p"][:P] for b in groups.blocks)
         gpi["time_boot_ms"] = ms[:, None]
-        for j, k in enumerate(("lat", "lon", "alt", "relative_alt", "vx", "vy", "vz", "hdg")):
-            gpi[k] = v[j]
+        self._gpi_i4[:P] = v[0:4].transpose(1, 2, 0)
+        self._gpi_i2[:P] = v[4:7].transpose(1, 2, 0)
+        gpi["hdg"] = v[7]
         att["time_boot_ms"] = ms[:, None]
         att["roll"] = bank
         att["pitch"] = 0.0 if pitch is None else pitch
@@ -625,7 +625,7 @@ class MavlinkOutput:
         return groups
 
     def _send_frames(self, plan) -> None:
-        """The frames' messages (plan: per frame None, or its batches as _send takes them) in the
+        """The frames' messages (plan: per frame None, or its parts, (1-D bytes, frame size)) in the
         datagrams K _send() calls would give, byte for byte: a datagram that is one piece goes as it
         is, a held one is copied (the batch's buffers are reused)."""
         pieces = [self._pending] if self._pending else []
@@ -634,11 +634,14 @@ class MavlinkOutput:
         for batches in plan:
             if batches is None:  # frame() sends nothing and flushes nothing for such a frame
                 continue
-            for f in batches:
-                if isinstance(f, tuple):
-                    data, size = f
-                else:
-                    data, size = memoryview(f.view(np.uint8)), f.dtype.itemsize
+            total = sum(len(data) for data, _ in batches)
+            if used + total <= limit:  # the whole frame fits: no part is split (their lengths are whole frames)
+                for data, size in batches:
+                    self.messages_sent += len(data) // size
+                pieces += [data for data, _ in batches]
+                used += total
+                batches = ()
+            for data, size in batches:
                 total = len(data)
                 self.messages_sent += total // size
                 at = 0
