@@ -108,18 +108,19 @@ def _run_rows(ds, battery: bool, nan_at: int):
     return t, blocks, err
 
 
-def _stream(listener, meta, t, rows, err, rate_hz, hold, batched, geodetic):
-    """Datagrams received, counters and the output's _prev, frame by frame or in batches; held frames
-    flushed after every second batch (and at close)."""
+def _stream(listener, meta, t, rows, err, rate_hz, hold, batched, geodetic, datagram_bytes=None):
+    """Datagrams received, counters and the output's _prev, frame by frame or in batches (or "mixed":
+    the batches of 3 frame by frame); held frames flushed after every second batch (and at close)."""
     out = MavlinkOutput(port=listener.port, rate_hz=rate_hz, out=sys.stderr)
     out.open(meta)
     out.hold = hold
+    out.datagram_bytes = datagram_bytes or out.datagram_bytes
     origin = M.origin(meta)
     for b, (a, e) in enumerate(_spans(len(t))):
         block = {name: c[a:e] for name, c in rows.items()}
         if geodetic:
             block[M.GEODETIC] = (origin, enu_to_geodetic(block["east_m"], block["north_m"], block["up_m"], origin))
-        if batched:
+        if batched is True or (batched == "mixed" and e - a != 3):
             out.frames(t[a:e], block, err[a:e])
         else:
             for k in range(e - a):
@@ -195,13 +196,19 @@ def test_frames_of_a_100_aircraft_fleet_send_what_frame_sends(listener, fleet, r
         assert [x.voltage_battery for x in b] == [round(1e3 * v) for v in rows["voltage_v"][::10, 5]]
 
 
+# datagrams: loopback's, the Ethernet one, and one byte short of a position-only frame (3 x 100 bytes)
+@pytest.mark.parametrize("datagram_bytes", [None, 1400, 299])
 @pytest.mark.parametrize("hold", [False, True])
-def test_frames_of_imav2017_send_what_frame_sends(listener, imav, hold):
+def test_frames_of_imav2017_send_what_frame_sends(listener, imav, hold, datagram_bytes):
     meta = meta_of(imav)
     t, rows, err = _run_rows(imav, battery=True, nan_at=50)
-    ref = _stream(listener, meta, t, rows, err, 10.0, hold, batched=False, geodetic=False)
-    got = _stream(listener, meta, t, rows, err, 10.0, hold, batched=True, geodetic=False)
+    ref = _stream(listener, meta, t, rows, err, 10.0, hold, batched=False, geodetic=False, datagram_bytes=datagram_bytes)
+    got = _stream(listener, meta, t, rows, err, 10.0, hold, batched=True, geodetic=False, datagram_bytes=datagram_bytes)
     assert got[0] == ref[0] and got[1] == ref[1]
+    mixed = _stream(listener, meta, t, rows, err, 10.0, hold, batched="mixed", geodetic=False,
+                    datagram_bytes=datagram_bytes)
+    assert mixed[0] == ref[0] and mixed[1] == ref[1]
+    assert max(len(d) for d in got[0]) <= (datagram_bytes or 16384)
     msgs = _parse(got[0], got[1][0])
     gpi = [x for x in msgs if x.get_type() == "GLOBAL_POSITION_INT" and x.get_srcSystem() == 1]
     assert len(gpi) == len(t)

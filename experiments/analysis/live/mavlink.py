@@ -437,11 +437,10 @@ class MavlinkOutput:
         """K logged frames at once: t_s (K,), rows name -> (K, n), edge_error_rad (K, E) (rows may hold
         meta.GEODETIC -> (origin, (lat, lon, alt)) with (K, n) arrays). The stream is byte for byte that of
         K frame() calls in order under the current `hold`; counters move as they would. The schedules
-        decide frame by frame; each message type is then packed for all the frames it is due in at
+        decide as in frame(); each message type is then packed for all the frames it is due in at
         once (the position messages in one FrameGroups), with the sequence numbers frame() would give."""
         t_s = np.asarray(t_s, dtype=float)
-        K, n = len(t_s), self.n
-        if K == 0:
+        if len(t_s) == 0:
             return
         ts = t_s.tolist()
         # each schedule depends on its own calls only: one after the other decide as frame() would, interleaved
@@ -568,16 +567,17 @@ class MavlinkOutput:
             ext = np.empty((K + 1, n))
             ext[0] = np.nan if prev is None or prev[k] is None else prev[k]
             ext[1:] = full
-            return ext[pos]
+            return ext[:-1] if P == K else ext[pos]
 
         up, bank = take(rows["up_m"]), take(rows["bank_rad"])
         climb = (up - before(rows["up_m"], 1)) / dt
         p_rate = (bank - before(rows["bank_rad"], 2)) / dt
         r_rate = -_wrap_pi(yaw_enu - before(yaw_full, 4)) / dt
         invalid = ~valid
-        climb[invalid] = 0.0
-        p_rate[invalid] = 0.0
-        r_rate[invalid] = 0.0
+        if invalid.any():
+            climb[invalid] = 0.0
+            p_rate[invalid] = 0.0
+            r_rate[invalid] = 0.0
         if pitch_full is None:
             pitch, q_rate = None, np.zeros((P, n))
         else:
