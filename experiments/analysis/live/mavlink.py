@@ -327,6 +327,18 @@ class _Schedule:
         self.next = (math.floor(t_s / self.period + 1e-9) + 1) * self.period
         return True
 
+    def due_many(self, ts: list[float]) -> list[bool]:
+        """due() of each time in turn (one call, as the batch's frames go)."""
+        period, nxt, floor, out = self.period, self.next, math.floor, []
+        for t in ts:
+            if t + 1e-9 < nxt:
+                out.append(False)
+            else:
+                nxt = (floor(t / period + 1e-9) + 1) * period
+                out.append(True)
+        self.next = nxt
+        return out
+
 
 class MavlinkOutput:
     """A LiveOutput sending MAVLink 1 over UDP to host:port, one system (component 1) per aircraft.
@@ -444,7 +456,7 @@ class MavlinkOutput:
             return
         ts = t_s.tolist()
         # each schedule depends on its own calls only: one after the other decide as frame() would, interleaved
-        due = np.array([[s.due(t) for t in ts] for s in (self._hb, self._pos, self._form)], dtype=bool)
+        due = np.array([s.due_many(ts) for s in (self._hb, self._pos, self._form)], dtype=bool)
         ms = np.array([round(t * 1000.0) & 0xFFFFFFFF for t in ts], dtype=np.uint32)
         hb, pos, form = due
         plan: list = [None if not d else [] for d in due.any(axis=0)]  # per frame: None (nothing due) or its parts
