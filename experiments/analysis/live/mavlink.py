@@ -145,6 +145,15 @@ class FleetPacker:
         ck[...] = self._crc(body)  # len .. payload; the CRC extra is in the map
         return f.copy()
 
+    def pack_bytes(self, sysid: np.ndarray, seq: np.ndarray, fields: dict) -> np.ndarray:
+        """pack()'s frames as a new (n * size,) uint8 array (a structured array copies slowly)."""
+        f, f_seq, views, ck, body = self._template(sysid)
+        f_seq[...] = seq
+        for k, v in fields.items():
+            views[k][...] = v
+        ck[...] = self._crc(body)
+        return f.view(np.uint8).copy()
+
 
 class FrameGroup:
     """MAVLink 1 frames of several message types for the same systems, in one buffer that is reused:
@@ -190,6 +199,85 @@ class FrameGroup:
             ck[...] = crc[k]
         return self.parts
 
+
+
+_PAIR_TABLES: dict[tuple[int, int, int, int], np.ndarray] = {}
+
+
+def _pair_table(crc: _AffineCrc, key: tuple, first: int, pairs: int) -> np.ndarray:
+    """The affine map's tables for byte pairs: positions first + 2j and first + 2j + 1 read as one
+    little-endian uint16 x, table j at x is L(low byte) ^ L(high byte); (pairs * 65536,), 128 KiB a pair,
+    made once a process."""
+    t = _PAIR_TABLES.get(key)
+    if t is None:
+        x = np.arange(65536)
+        by_pos = crc.flat.reshape(-1, 256)
+        t = np.concatenate([by_pos[first + 2 * j][x & 255] ^ by_pos[first + 2 * j + 1][x >> 8] for j in range(pairs)])
+        _PAIR_TABLES[key] = t
+    return t
+
+
+class FrameGroups:
+    """FrameGroup over several frames at once (up to `cap`; the caller makes a larger one when it needs
+    it): row p of `buf` (frames, group bytes) is frame p's group, laid out as FrameGroup's;
+    `blocks[k]` is type k's frames as (frames, systems), `parts[p]` frame p's bytes by type, (memoryview,
+    frame size). seal() fills the first rows' sequence numbers and checksums. The checksum is FrameGroup's affine map, split by what varies: the header bytes
+    but the sequence number are fixed by system, time_boot_ms (the payload's first field, when it
+    has one) by frame, and only the rest of the payload goes through a gather over every message, a
+    byte pair at a time (tables of 65536 entries: half the gathers of a byte at a time)."""
+
+    def __init__(self, packers: list[FleetPacker], sysid: np.ndarray, cap: int):
+        n = len(sysid)
+        self.n, self.cap = n, cap
+        self.group_bytes = n * sum(p.size for p in packers)
+        self.buf = np.zeros((cap, self.group_bytes), dtype=np.uint8)
+        self.blocks, self.spans, self._types = [], [], []
+        pos = 0
+        for p in packers:
+            raw = self.buf[:, pos:pos + n * p.size]
+            f = raw.view(p.frame)  # (cap, n)
+            f["stx"], f["len"], f["sys"], f["comp"], f["msgid"] = STX_V1, p.plen, sysid, COMPONENT_ID, p.cls.id
+            self.blocks.append(f)
+            self.spans.append((pos, pos + n * p.size, p.size))
+            flat = p._crc.flat  # position j of the checksummed bytes is frame byte j + 1
+            head = raw[0].reshape(n, p.size)
+            c_sys = np.zeros(n, dtype=np.uint16)
+            for j in (0, 2, 3, 4):  # len, sys, comp, msgid (crc(0) is in position 0's table)
+                c_sys ^= flat[j * 256 + head[:, j + 1].astype(np.intp)]
+            timed = p.payload.names[0] == "time_boot_ms" and p.payload["time_boot_ms"] == np.dtype("<u4")
+            lo, hi = (10 if timed else 6), 6 + p.plen  # frame bytes checksummed message by message
+            if lo % 2 or hi % 2 or p.size % 2 or pos % 2:
+                raise ValueError(f"{p.cls.msgname}: its payload is not whole byte pairs")
+            pairs = (hi - lo) // 2
+            table = _pair_table(p._crc, (5 + p.plen, p.cls.crc_extra, lo - 1, pairs), lo - 1, pairs)
+            words = raw.reshape(cap, n, p.size).view("<u2")  # (cap, n, size / 2)
+            # the gather's indices, pair j's word + 65536 j: the word goes in the low 16 bits, the rest is set here
+            idx = np.zeros((pairs, cap, n), dtype="<i8")
+            lanes = idx.view("<u2").reshape(pairs, cap, n, 4)
+            lanes[..., 1] = np.arange(pairs, dtype=np.uint16)[:, None, None]
+            self._types.append({
+                "f_seq": f["seq"], "ck": f["ck"], "flat": flat, "c_sys": c_sys, "seq_table": flat[256:512],
+                "words": words[:, :, lo // 2:hi // 2].transpose(2, 0, 1), "table": table, "timed": timed,
+                "time_off": np.arange(5, 9, dtype=np.intp) * 256,
+                "idx": idx, "lane": lanes[..., 0]})
+            pos += n * p.size
+        rows = [memoryview(r) for r in self.buf]  # parts for _send_frames, frame by frame (the buffer is reused)
+        self.parts = [[(r[a:e], size) for a, e, size in self.spans] for r in rows]
+
+    def seal(self, count: int, seq: np.ndarray, ms: np.ndarray) -> None:
+        """Rows 0 .. count - 1: sequence numbers seq (count, n) uint8, seq + 1, ... by type, then the
+        checksums (time_boot_ms, ms (count,) uint32, is the checksum's by-frame part)."""
+        tb = np.ascontiguousarray(ms, dtype="<u4").view(np.uint8).reshape(count, 4)
+        for k, t in enumerate(self._types):
+            s = seq + np.uint8(k)
+            t["f_seq"][:count] = s
+            t["lane"][:, :count] = t["words"][:, :count]
+            crc = np.bitwise_xor.reduce(t["table"].take(t["idx"][:, :count]), axis=0)
+            crc ^= t["c_sys"]
+            crc ^= t["seq_table"][s]
+            if t["timed"]:
+                crc ^= np.bitwise_xor.reduce(t["flat"][tb + t["time_off"]], axis=1)[:, None]
+            t["ck"][:count] = crc
 
 def _clip_int(x, lo, hi, dtype):
     """Rounded, clipped to the field's range, NaN as 0 (np.clip keeps NaN; the cast would not)."""
@@ -239,6 +327,18 @@ class _Schedule:
         self.next = (math.floor(t_s / self.period + 1e-9) + 1) * self.period
         return True
 
+    def due_many(self, ts: list[float]) -> list[bool]:
+        """due() of each time in turn (one call, as the batch's frames go)."""
+        period, nxt, floor, out = self.period, self.next, math.floor, []
+        for t in ts:
+            if t + 1e-9 < nxt:
+                out.append(False)
+            else:
+                nxt = (floor(t / period + 1e-9) + 1) * period
+                out.append(True)
+        self.next = nxt
+        return out
+
 
 class MavlinkOutput:
     """A LiveOutput sending MAVLink 1 over UDP to host:port, one system (component 1) per aircraft.
@@ -282,6 +382,9 @@ class MavlinkOutput:
                               np.asarray([nbrs[k][j][0] for k in rows], dtype=np.intp),
                               np.asarray([nbrs[k][j][2] for k in rows]),
                               np.asarray([f"dphi_{nbrs[k][j][1]}"[:10].encode() for k in rows], dtype="S10")))
+        self._in_blocks = np.zeros(self.n, dtype=np.int64)  # NAMED_VALUE_FLOATs of a system after its u_r
+        for rows_j, *_ in self._nvf:
+            self._in_blocks[rows_j] += 1
         self._hb, self._pos, self._form = _Schedule(1.0), _Schedule(self.rate_hz), _Schedule(self.formation_rate_hz)
         self._prev = None
         family = socket.AF_INET6 if ":" in self.addr[0] else socket.AF_INET
@@ -304,6 +407,9 @@ class MavlinkOutput:
         self._hi = np.array([900000000, 1800000000, 2**31 - 1, 2**31 - 1, 32767, 32767, 32767, 35999, 359, 100],
                             dtype=float)[:, None]
         self.datagram_bytes = LOOPBACK_DATAGRAM_BYTES if _is_loopback(self.addr[0]) else DATAGRAM_BYTES
+        self._pos_groups: FrameGroups | None = None  # frames(): grown to the largest batch seen
+        self._nvf_groups: list | None = None
+        self._hb_bytes = None
 
     def _next_seq(self, rows) -> np.ndarray:
         s = self._seq[rows].copy()
@@ -338,6 +444,233 @@ class MavlinkOutput:
                     "time_boot_ms": ms, "name": names_j, "value": err[edge_j] * sign_j}))
         self._remember(t_s, rows)
         self._send(batches)
+
+    def frames(self, t_s: np.ndarray, rows: dict[str, np.ndarray], edge_error_rad: np.ndarray) -> None:
+        """K logged frames at once: t_s (K,), rows name -> (K, n), edge_error_rad (K, E) (rows may hold
+        meta.GEODETIC -> (origin, (lat, lon, alt)) with (K, n) arrays). The stream is byte for byte that of
+        K frame() calls in order under the current `hold`; counters move as they would. The schedules
+        decide as in frame(); each message type is then packed for all the frames it is due in at
+        once (the position messages in one FrameGroups), with the sequence numbers frame() would give."""
+        t_s = np.asarray(t_s, dtype=float)
+        if len(t_s) == 0:
+            return
+        ts = t_s.tolist()
+        # each schedule depends on its own calls only: one after the other decide as frame() would, interleaved
+        due = np.array([s.due_many(ts) for s in (self._hb, self._pos, self._form)], dtype=bool)
+        ms = np.array([round(t * 1000.0) & 0xFFFFFFFF for t in ts], dtype=np.uint32)
+        hb, pos, form = due
+        plan: list = [None if not d else [] for d in due.any(axis=0)]  # per frame: None (nothing due) or its parts
+        if any(p is not None for p in plan):
+            # each system's sequence number at the start of each frame and of its position and formation messages
+            per_hb = 3 if "voltage_v" in rows else 1
+            inc = (hb * per_hb + pos * 3)[:, None] + form[:, None] * (1 + self._in_blocks)  # (K, n)
+            end = np.cumsum(inc, axis=0)
+            end += self._seq
+            start = end - inc
+            at_pos = start + (hb * per_hb)[:, None]
+            at_form = at_pos + (pos * 3)[:, None]
+            self._seq = (end[-1] & 0xFF).astype(np.uint8)
+            start, at_pos, at_form = ((x & 0xFF).astype(np.uint8) for x in (start, at_pos, at_form))
+            if hb.any():
+                k_hb = np.flatnonzero(hb)
+                self._heartbeat_frames(plan, k_hb, start[k_hb])
+                if "voltage_v" in rows:
+                    self._pack_frames(plan, k_hb, start + np.uint8(1), self._battery_messages(rows, k_hb))
+            if pos.any():
+                k_pos = np.flatnonzero(pos)
+                groups = self._positions(t_s, rows, k_pos, at_pos[k_pos], ms[k_pos])
+                for p, k in enumerate(k_pos.tolist()):
+                    plan[k] += groups.parts[p]
+            if form.any():
+                k_form = np.flatnonzero(form)
+                self._formation_frames(plan, rows, edge_error_rad, k_form, at_form[k_form], ms[k_form])
+        pitch = rows.get("pitch_rad")
+        self._prev = (float(t_s[-1]), rows["up_m"][-1].copy(), rows["bank_rad"][-1].copy(),
+                      None if pitch is None else pitch[-1].copy(), rows.get("yaw_rad", rows["heading_rad"])[-1].copy())
+        self._send_frames(plan)
+
+    def _heartbeat_frames(self, plan, ks, seq) -> None:
+        """HEARTBEAT of the frames ks, sequence numbers seq (H, n): every byte but the sequence number
+        and the checksum is the same from frame to frame, and the checksum is that of sequence number
+        0 (FleetPacker's, made once) ^ the affine map's table at the sequence number's position."""
+        if self._hb_bytes is None:
+            p = self._p["HEARTBEAT"]
+            f = p.pack(self.sysid, np.zeros(self.n, dtype=np.uint8), {
+                "type": mav.MAV_TYPE_FIXED_WING, "autopilot": mav.MAV_AUTOPILOT_PPZ, "base_mode": BASE_MODE,
+                "custom_mode": 0, "system_status": mav.MAV_STATE_ACTIVE, "mavlink_version": 3})
+            self._hb_bytes = (f.view(np.uint8).reshape(self.n, p.size).copy(), f["ck"].copy(), p._crc.flat[256:512], p.size)
+        raw0, ck0, seq_table, size = self._hb_bytes
+        out = np.empty((len(ks), self.n, size), dtype=np.uint8)
+        out[...] = raw0
+        out[:, :, 2] = seq
+        out[:, :, size - 2:].view("<u2")[..., 0] = ck0 ^ seq_table[seq]
+        for i, k in enumerate(ks):
+            plan[k].append((memoryview(out[i]).cast("B"), size))
+
+    def _battery_messages(self, rows, ks):
+        """(type, systems, fields) of SYS_STATUS and BATTERY_STATUS of the heartbeat frames ks, fields
+        over (frames, systems) flattened."""
+        pack = {name: rows[name][ks].ravel() for name in ("voltage_v", "current_a", "soc", "energy_used_j")
+                if name in rows}
+        sys_status, battery = self._battery_fields(pack)
+        return [("SYS_STATUS", self._all, sys_status), ("BATTERY_STATUS", self._all, battery)]
+
+    def _formation_frames(self, plan, rows, edge_error_rad, ks, seq, ms) -> None:
+        """NAMED_VALUE_FLOAT of the formation frames ks (sequence numbers seq (F, n) at their u_r): u_r
+        of every aircraft, then a block per neighbour, each block a FrameGroups of its systems with
+        its names set once."""
+        F = len(ks)
+        if self._nvf_groups is None or self._nvf_groups[0][0].cap < F:
+            packer, cap = self._p["NAMED_VALUE_FLOAT"], max(F, 16)
+            self._nvf_groups = []
+            for systems, edge_j, sign_j, names in [(self._all, None, None, b"u_r"), *self._nvf]:
+                g = FrameGroups([packer], self.sysid[systems], cap)
+                g.blocks[0]["p"]["name"] = names
+                self._nvf_groups.append((g, systems, edge_j, sign_j))
+        r_cmd = rows.get("radius_cmd_m")
+        err = np.asarray(edge_error_rad, dtype=float)[ks]
+        for j, (g, systems, edge_j, sign_j) in enumerate(self._nvf_groups):
+            p = g.blocks[0]["p"]
+            p["time_boot_ms"][:F] = ms[:, None]
+            if edge_j is None:
+                p["value"][:F] = r_cmd[ks] - self.r_ref if r_cmd is not None else np.nan
+                g.seal(F, seq, ms)
+            else:
+                p["value"][:F] = err[:, edge_j] * sign_j
+                g.seal(F, seq[:, systems] + np.uint8(j), ms)
+            for i, k in enumerate(ks.tolist()):
+                plan[k] += g.parts[i]
+
+    def _pack_frames(self, plan, ks, seq_at, messages) -> None:
+        """Pack each (type, systems, fields) of `messages` for the frames ks at once, the j-th with
+        sequence numbers seq_at[k] + j (uint8) of its systems; add each frame's part to plan[k]."""
+        for j, (name, systems, fields) in enumerate(messages):
+            packer = self._p[name]
+            seq = seq_at[ks] if systems is self._all else seq_at[ks][:, systems]
+            f = packer.pack_bytes(np.tile(self.sysid[systems], len(ks)), (seq + np.uint8(j)).ravel(), fields)
+            data, step = memoryview(f), len(systems) * packer.size
+            for i, k in enumerate(ks):
+                plan[k].append((data[i * step:(i + 1) * step], packer.size))
+
+    def _positions(self, t_s, rows, pos, seq, ms) -> FrameGroups:
+        """GLOBAL_POSITION_INT, ATTITUDE and VFR_HUD of the frames pos of a batch (P of them, values over
+        (P, n)), as _position() would give them frame by frame, sealed with sequence numbers seq (P, n)."""
+        K, P, n = len(t_s), len(pos), self.n
+        take = (lambda a: a) if P == K else (lambda a: a[pos])
+        g = rows.get(M.GEODETIC)
+        if g is not None and g[0] == self.origin:
+            lat, lon, alt = (take(np.asarray(x)) for x in g[1])
+        else:
+            lat, lon, alt = M.geodetic({"east_m": take(rows["east_m"]), "north_m": take(rows["north_m"]),
+                                        "up_m": take(rows["up_m"])}, self.origin)
+        gs, crs = take(rows["groundspeed_mps"]), take(rows["course_rad"])
+        yaw_full = rows.get("yaw_rad", rows["heading_rad"])
+        yaw_enu = take(yaw_full)
+        yaw_ned = _wrap_pi(0.5 * math.pi - yaw_enu)
+        hdg_deg = np.mod(np.degrees(yaw_ned), 360.0)
+        pitch_full = rows.get("pitch_rad")
+        # rates from each frame's previous logged frame (the batch's, or _prev for the first): as _rates()
+        prev = self._prev
+        t_prev = np.concatenate(([-math.inf if prev is None else prev[0]], t_s[:-1]))[pos]
+        valid = (t_s[pos] > t_prev) if prev is not None else (t_s[pos] > t_prev) & (pos > 0)
+        dt = np.where(valid, t_s[pos] - t_prev, 1.0)[:, None]
+
+        def before(full, k):  # the (P, n) values of each due frame's previous frame
+            ext = np.empty((K + 1, n))
+            ext[0] = np.nan if prev is None or prev[k] is None else prev[k]
+            ext[1:] = full
+            return ext[:-1] if P == K else ext[pos]
+
+        up, bank = take(rows["up_m"]), take(rows["bank_rad"])
+        climb = (up - before(rows["up_m"], 1)) / dt
+        p_rate = (bank - before(rows["bank_rad"], 2)) / dt
+        r_rate = -_wrap_pi(yaw_enu - before(yaw_full, 4)) / dt
+        invalid = ~valid
+        if invalid.any():
+            climb[invalid] = 0.0
+            p_rate[invalid] = 0.0
+            r_rate[invalid] = 0.0
+        if pitch_full is None:
+            pitch, q_rate = None, np.zeros((P, n))
+        else:
+            pitch = take(pitch_full)
+            q_rate = (pitch - before(pitch_full, 3)) / dt
+            q_rate[invalid | ((pos == 0) & (prev is not None and prev[3] is None))] = 0.0
+        groups = self._pos_groups
+        if groups is None or groups.cap < P:
+            groups = self._pos_groups = FrameGroups(
+                [self._p["GLOBAL_POSITION_INT"], self._p["ATTITUDE"], self._p["VFR_HUD"]], self.sysid, max(P, 16))
+            a, e, size = groups.spans[0]  # GLOBAL_POSITION_INT's frame bytes 10-25 are lat, lon, alt, relative_alt
+            frames = groups.buf[:, a:e].reshape(groups.cap, n, size)  # (int32), 26-31 vx, vy, vz (int16)
+            self._gpi_i4, self._gpi_i2 = frames[:, :, 10:26].view("<i4"), frames[:, :, 26:32].view("<i2")
+        v = np.empty((10, P, n))  # the same values and roundings as _position, frame by frame
+        np.multiply(lat, 1e7, out=v[0])
+        np.multiply(lon, 1e7, out=v[1])
+        np.multiply(alt, 1e3, out=v[2])
+        np.multiply(up, 1e3, out=v[3])
+        np.multiply(gs * np.sin(crs), 100.0, out=v[4])
+        np.multiply(gs * np.cos(crs), 100.0, out=v[5])
+        np.multiply(-climb, 100.0, out=v[6])
+        np.multiply(hdg_deg, 100.0, out=v[7])
+        v[8] = hdg_deg
+        if "throttle" in rows:
+            np.multiply(take(rows["throttle"]), 100.0, out=v[9])
+        else:
+            v[9] = 0.0
+        np.rint(v, out=v)
+        np.maximum(v, self._lo[:, :, None], out=v)
+        np.minimum(v, self._hi[:, :, None], out=v)
+        np.copyto(v, 0.0, where=v != v)
+        gpi, att, vfr = (b["p"][:P] for b in groups.blocks)
+        gpi["time_boot_ms"] = ms[:, None]
+        self._gpi_i4[:P] = v[0:4].transpose(1, 2, 0)
+        self._gpi_i2[:P] = v[4:7].transpose(1, 2, 0)
+        gpi["hdg"] = v[7]
+        att["time_boot_ms"] = ms[:, None]
+        att["roll"] = bank
+        att["pitch"] = 0.0 if pitch is None else pitch
+        att["yaw"] = yaw_ned
+        att["rollspeed"], att["pitchspeed"], att["yawspeed"] = p_rate, q_rate, r_rate
+        vfr["airspeed"], vfr["groundspeed"], vfr["alt"], vfr["climb"] = take(rows["airspeed_mps"]), gs, alt, climb
+        vfr["heading"], vfr["throttle"] = v[8], v[9]
+        groups.seal(P, seq, ms)
+        return groups
+
+    def _send_frames(self, plan) -> None:
+        """The frames' messages (plan: per frame None, or its parts, (1-D bytes, frame size)) in the
+        datagrams K _send() calls would give, byte for byte: a datagram that is one piece goes as it
+        is, a held one is copied (the batch's buffers are reused)."""
+        pieces = [self._pending] if self._pending else []
+        used = len(self._pending)
+        limit = self.datagram_bytes
+        for batches in plan:
+            if batches is None:  # frame() sends nothing and flushes nothing for such a frame
+                continue
+            total = sum(len(data) for data, _ in batches)
+            if used + total <= limit:  # the whole frame fits: no part is split (their lengths are whole frames)
+                for data, size in batches:
+                    self.messages_sent += len(data) // size
+                pieces += [data for data, _ in batches]
+                used += total
+                batches = ()
+            for data, size in batches:
+                total = len(data)
+                self.messages_sent += total // size
+                at = 0
+                while at < total:
+                    room = (limit - used) // size * size
+                    if room == 0:
+                        self._sendto(pieces[0] if len(pieces) == 1 else b"".join(pieces))
+                        pieces, used = [], 0
+                        continue
+                    end = min(at + room, total)
+                    pieces.append(data[at:end])
+                    used += end - at
+                    at = end
+            if not self.hold and pieces:
+                self._sendto(pieces[0] if len(pieces) == 1 else b"".join(pieces))
+                pieces, used = [], 0
+        self._pending = bytearray(b"".join(pieces))
 
     def _remember(self, t_s, rows) -> None:
         pitch = rows.get("pitch_rad")
@@ -400,28 +733,29 @@ class MavlinkOutput:
         return parts
 
     def _battery(self, rows):
-        all_ = self._all
+        sys_status, battery = self._battery_fields(rows)
+        return [self._batch("SYS_STATUS", self._all, sys_status), self._batch("BATTERY_STATUS", self._all, battery)]
+
+    @staticmethod
+    def _battery_fields(rows):
+        """SYS_STATUS's and BATTERY_STATUS's fields from the pack's rows (arrays of any one length)."""
         v = rows["voltage_v"]
-        i = rows.get("current_a", np.full(self.n, np.nan))
-        soc = rows.get("soc", np.full(self.n, np.nan))
+        i = rows.get("current_a", np.full(len(v), np.nan))
+        soc = rows.get("soc", np.full(len(v), np.nan))
         mv = _clip_int(v * 1e3, 0, 65534, np.uint16)
         ca = np.where(np.isfinite(i), _clip_int(i * 100.0, -32767, 32767, np.int16), -1).astype(np.int16)
         pct = np.where(np.isfinite(soc), _clip_int(soc * 100.0, 0, 100, np.int8), -1).astype(np.int8)
-        cells = np.full((self.n, 10), 65535, dtype=np.uint16)
+        cells = np.full((len(v), 10), 65535, dtype=np.uint16)
         cells[:, 0] = mv  # the pack's voltage in cell 0: the cells are not modelled one by one
         energy = rows.get("energy_used_j")
         present = mav.MAV_SYS_STATUS_SENSOR_BATTERY
-        return [
-            self._batch("SYS_STATUS", all_, {
-                "onboard_control_sensors_present": present, "onboard_control_sensors_enabled": present,
-                "onboard_control_sensors_health": present, "voltage_battery": mv, "current_battery": ca,
-                "battery_remaining": pct}),
-            self._batch("BATTERY_STATUS", all_, {
-                "id": 0, "battery_function": mav.MAV_BATTERY_FUNCTION_ALL, "type": mav.MAV_BATTERY_TYPE_LIPO,
-                "temperature": 32767, "voltages": cells, "current_battery": ca, "current_consumed": -1,
-                "energy_consumed": -1 if energy is None else _clip_int(energy / 100.0, -1, 2**31 - 1, np.int32),
-                "battery_remaining": pct}),
-        ]
+        return ({"onboard_control_sensors_present": present, "onboard_control_sensors_enabled": present,
+                 "onboard_control_sensors_health": present, "voltage_battery": mv, "current_battery": ca,
+                 "battery_remaining": pct},
+                {"id": 0, "battery_function": mav.MAV_BATTERY_FUNCTION_ALL, "type": mav.MAV_BATTERY_TYPE_LIPO,
+                 "temperature": 32767, "voltages": cells, "current_battery": ca, "current_consumed": -1,
+                 "energy_consumed": -1 if energy is None else _clip_int(energy / 100.0, -1, 2**31 - 1, np.int32),
+                 "battery_remaining": pct})
 
     def _send(self, batches) -> None:
         """The frame's messages in as few datagrams as fit datagram_bytes, split between messages.
