@@ -48,6 +48,10 @@ class _Frames:
 class _Batches(_Frames):
     """The same, taking several frames at once (frames()); slow, so that the run gets ahead of it."""
 
+    def frame(self, t_s, rows, edge_error_rad):  # a frame alone comes this way: kept as a batch of one
+        self.got.append([[t_s], {k: [np.asarray(v).tolist()] for k, v in rows.items() if not k.startswith("_")},
+                         [np.asarray(edge_error_rad).tolist()]])
+
     def frames(self, t_s, rows, edge_error_rad):
         time.sleep(0.004)
         self.got.append([np.asarray(t_s).tolist(), {k: np.asarray(v).tolist() for k, v in rows.items()

@@ -119,6 +119,18 @@ class FleetPacker:
         self._crc = _CRC_MAPS[key]
         self._templates: dict[bytes, np.ndarray] = {}
 
+    def __getstate__(self):
+        """Pickled without its checksum map and templates (the output process has the maps, made once)."""
+        return {k: v for k, v in vars(self).items() if k not in ("_crc", "_templates")}
+
+    def __setstate__(self, state):
+        vars(self).update(state)
+        key = (5 + self.plen, self.cls.crc_extra)
+        if key not in _CRC_MAPS:
+            _CRC_MAPS[key] = _AffineCrc(*key)
+        self._crc = _CRC_MAPS[key]
+        self._templates = {}
+
     def _template(self, sysid: np.ndarray):
         """Frames with the header fields that do not change (one set per set of systems), reused from
         call to call, with views of their fields made once: (frames, seq, payload fields, checksum,
@@ -278,6 +290,16 @@ class FrameGroups:
             if t["timed"]:
                 crc ^= np.bitwise_xor.reduce(t["flat"][tb + t["time_off"]], axis=1)[:, None]
             t["ck"][:count] = crc
+
+def warm() -> None:
+    """Make what a process makes once (the checksum maps of every message type, the byte-pair tables
+    of the batched groups, 50 ms): the output server does, so that the output processes it forks
+    have them."""
+    out = MavlinkOutput()
+    one = np.ones(1, dtype=np.uint8)
+    FrameGroups([out._p["GLOBAL_POSITION_INT"], out._p["ATTITUDE"], out._p["VFR_HUD"]], one, 1)
+    FrameGroups([out._p["NAMED_VALUE_FLOAT"]], one, 1)
+
 
 def _clip_int(x, lo, hi, dtype):
     """Rounded, clipped to the field's range, NaN as 0 (np.clip keeps NaN; the cast would not)."""

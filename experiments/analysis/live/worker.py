@@ -51,6 +51,7 @@ RING_BYTES = 1 << 20  # the shared ring's frames: the most the run may be ahead 
 RING_SLOTS = 64  # at most this many frames in the ring
 _RING_WAIT_S = 0.0002  # how often a run that is a ring ahead of the child looks again
 POLL_S = 0.01  # at --speed 0 the child takes the frames in batches, this often
+FILL_NAP_S = 0.002  # at --speed 0 a batch not yet full waits this long for more, up to POLL_S
 HOLD_FRAMES = 16  # at most this many frames handed to the outputs at once, when the run is ahead
 CLOSE_TIMEOUT_S = 30.0  # what close() waits for the child to drain and close before killing it
 EXIT_TIMEOUT_S = 5.0  # a child that has closed and reported is given this long to exit before it is killed
@@ -166,7 +167,9 @@ def _server_main(fd: int) -> None:
 
     signal.signal(signal.SIGCHLD, signal.SIG_IGN)  # children are reaped by the kernel
     for name in PRELOAD:
-        importlib.import_module(name)
+        warm = getattr(importlib.import_module(name), "warm", None)
+        if warm is not None:  # what the module makes once a process, made here for every child
+            warm()
     gc.freeze()  # what is imported stays out of the children's collections: their pages stay shared
     sock = socket.socket(fileno=fd)
 
@@ -622,17 +625,26 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
         elif not select.select([r], [], [], 1.0)[0]:
             idle()
 
-    def next_header() -> bool:
-        """The next message's header into peek if one is waiting now (completed if it came in part)."""
-        try:
-            k = os.readv(r, [peek_view])
-        except BlockingIOError:
-            return False
-        if k == 0:
-            return False  # end of file: the main read sees it
-        if k < peek_view.nbytes and _read_exact(r, peek_view.nbytes - k, peek_view[k:], idle) is None:
-            return False
-        return True
+    def next_header(fill: int = 0) -> bool:
+        """The next message's header into peek if one is waiting (completed if it came in part). At
+        --speed 0, while the batch has fewer than `fill` frames, nap for more (up to POLL_S in all):
+        a batch costs the outputs little more than a frame, and a child that took what was there
+        would keep up in small batches, the dearest way."""
+        waited = 0.0
+        while True:
+            try:
+                k = os.readv(r, [peek_view])
+            except BlockingIOError:
+                if fill and speed == 0.0 and waited < POLL_S:
+                    time.sleep(FILL_NAP_S)
+                    waited += FILL_NAP_S
+                    continue
+                return False
+            if k == 0:
+                return False  # end of file: the main read sees it
+            if k < peek_view.nbytes and _read_exact(r, peek_view.nbytes - k, peek_view[k:], idle) is None:
+                return False
+            return True
 
     def deliver(n: int, batch_rows: dict, edges) -> None:
         ts = t_batch[:n]
@@ -642,7 +654,7 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
         for o in list(live):
             try:
                 many = getattr(o, "frames", None)
-                if many is not None:
+                if many is not None and n > 1:  # one frame goes the frame() way (cheaper alone)
                     many(ts, batch_rows, edges)
                     continue
                 for k in range(n):
@@ -687,7 +699,8 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
             n = 1
             if kind == _SLOT and slots is not None and 0 <= size < len(slots):
                 np.copyto(buf[0], slots[size])
-                while n < HOLD_FRAMES and next_header():
+                fill = min(HOLD_FRAMES, max(1, len(slots) // 2))
+                while n < HOLD_FRAMES and next_header(fill if n < fill else 0):
                     if peek[0] != _SLOT or not 0 <= int(peek[1]) < len(slots):
                         have = True
                         break
