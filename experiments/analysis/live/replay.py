@@ -7,6 +7,7 @@ aircraft ids and the edges by id) and one row per logged time (every variable ov
 from __future__ import annotations
 
 import contextlib
+import pickle
 
 import numpy as np
 import xarray as xr
@@ -34,16 +35,17 @@ class Paced:
     """Several live outputs as one, each frame handed on when its simulated time is due on the wall
     clock (``Pacer``): what ``dcfsim run --live`` hands the run. Closing closes them all.
 
-    process: run the outputs in a child process (``worker.ChildOutputs``; the default where the
-    system can), so that the run only copies each row over (the recorder keeps its logs as one row
-    table: rows_together) and the formatting and sending overlap the simulation; False runs them in
-    this process. After close(), ``stats`` says how late the child sent frames
+    process: run the outputs in an output process (``worker.ChildOutputs``; the default where the
+    system can and the outputs can be pickled to it, see _portable), so that the run only copies
+    each row over (the recorder keeps its logs as one row table: rows_together) and the formatting
+    and sending overlap the simulation; False runs them in this process. After close(), ``stats``
+    says how late the output process sent frames
     (empty in-process)."""
 
     def __init__(self, outputs, speed: float = 1.0, pacer: Pacer | None = None, process: bool | None = None) -> None:
         self.outputs = list(outputs)
         self.pacer = pacer or Pacer(speed)
-        self.process = can_fork() if process is None else bool(process)
+        self.process = (can_fork() and _portable(self.outputs)) if process is None else bool(process)
         self._open: list = []
         self._child: ChildOutputs | None = None
         self._spare = ChildOutputs(self.outputs, self.pacer.speed) if self.process and self.outputs else None
@@ -96,6 +98,18 @@ class Paced:
             self.stats = child.stats
         while self._open:
             self._open.pop().close()
+
+
+def _portable(outputs) -> bool:
+    """Whether the outputs can go to the output process: picklable, and of classes it can import (a
+    class of the main script or a local one cannot: those run in the run's process)."""
+    if any(type(o).__module__ == "__main__" for o in outputs):
+        return False
+    try:
+        pickle.dumps(outputs, protocol=pickle.HIGHEST_PROTOCOL)
+    except Exception:  # noqa: BLE001 - whatever pickling raises, the answer is no
+        return False
+    return True
 
 
 def replay(ds: xr.Dataset, outputs, speed: float = 1.0, pacer: Pacer | None = None) -> Pacer:
