@@ -255,6 +255,35 @@ def pacing(watchers: Watchers, duration_s: float | None, process: bool | None) -
     print(f"  {got}")
 
 
+def command(label: str, cfg, watchers: Watchers, repeats: int) -> None:
+    """The whole `dcfsim run` command, with and without --live (new processes: the output server's
+    start, once a process, is in it), in pairs."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "fleet.yaml"
+        path.write_text(config_to_yaml(cfg))
+        exe = [sys.executable, "-m", "experiments.apps.cli", "run", str(path), "--quiet", "--no-plots", "--overwrite"]
+        live = ["--live", f"tacview:{watchers.tcp_port}", "--live", f"mavlink:udp:127.0.0.1:{watchers.udp_port}",
+                "--speed", "0"]
+        ratios, plain_s, live_s = [], [], []
+        for k in range(repeats):
+            pair = {}
+            for with_live in ((False, True) if k % 2 == 0 else (True, False)):
+                t0 = time.perf_counter()
+                subprocess.run(exe + ["--out", str(Path(tmp) / "out")] + (live if with_live else []), check=True,
+                               cwd=ROOT)
+                pair[with_live] = time.perf_counter() - t0
+                if with_live:
+                    got = watchers.got()
+            ratios.append(pair[True] / pair[False])
+            plain_s.append(pair[False])
+            live_s.append(pair[True])
+    print(f"{label}, the whole `dcfsim run` command: {statistics.median(plain_s):.3f} s without live, "
+          f"{statistics.median(live_s):.3f} s with (medians of {repeats} pairs); ratio median "
+          f"{statistics.median(ratios):.3f} (range {min(ratios):.3f} - {max(ratios):.3f}); last stream: {got}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="30 s kinematic and 25 s 6-DOF runs, 20 s of pacing")
@@ -263,7 +292,7 @@ def main() -> None:
     ap.add_argument("--sixdof-s", type=float, default=None,
                     help="simulated seconds of the 6-DOF run (default 150, imav2017's own)")
     ap.add_argument("--no-pace", action="store_true", help="skip the pacing check")
-    ap.add_argument("--only", choices=("kinematic", "sixdof", "pace"), default=None)
+    ap.add_argument("--only", choices=("kinematic", "sixdof", "pace", "command"), default=None)
     ap.add_argument("--in-process", action="store_true", help="run the outputs in the simulation's process")
     args = ap.parse_args()
     process = False if args.in_process else None
@@ -274,6 +303,9 @@ def main() -> None:
         if args.only in (None, "kinematic"):
             cost(f"{args.aircraft}-aircraft kinematic run, {kin_s:g} s", parse_config(fleet_config(args.aircraft, kin_s)),
                  w, args.repeats, process)
+        if args.only in (None, "command"):
+            command(f"{args.aircraft}-aircraft kinematic run, {kin_s:g} s", parse_config(fleet_config(args.aircraft, kin_s)),
+                    w, args.repeats)
         if args.only in (None, "sixdof"):
             cost(f"imav2017 6-DOF (3 wings, model=jsbsim), {six_s:g} s",
                  load_config(IMAV, ["model=jsbsim", f"duration_s={six_s:g}"]), w, args.repeats, process)

@@ -9,11 +9,20 @@ the analysis never imports the simulation.
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
+from datetime import datetime, timezone
 from enum import Enum
 
 import numpy as np
 import yaml
+
+from autopilot.curves import Circle, curve_from_params
+
+# The IMAV 2017 competition opened in Toulouse on 18 September 2017; the config has no date, and the
+# run's time 0 is put there so that Tacview shows a plausible day (files and live streams alike). Only
+# the offsets are simulated.
+REFERENCE_TIME = datetime(2017, 9, 18, 10, 0, 0, tzinfo=timezone.utc)
 
 # name: (units, long name); logged by the runner for every model, time x aircraft
 AIRCRAFT_VARS = {
@@ -150,3 +159,11 @@ def check_saved_run(ds) -> None:
     bank = np.asarray(ds["bank_rad"].values, dtype=float)
     if np.any(np.abs(bank[np.isfinite(bank)]) > np.pi + 1e-9):
         raise ValueError("corrupt values in bank_rad (beyond +-pi)")
+
+
+def nominal_curve(attrs: dict):
+    """The run's nominal curve (autopilot.curves) from its attributes; a circle from the circle_*
+    attributes for runs saved before curves were recorded."""
+    if "curve_json" in attrs:
+        return curve_from_params(json.loads(attrs["curve_json"]))
+    return Circle(curve_center_en_m(attrs), reference_radius_m(attrs))

@@ -14,9 +14,7 @@ the distance: about 1e-7 relative at 100 m), well under what Tacview or Google E
 from __future__ import annotations
 
 import json
-import math
 import os
-from datetime import datetime, timezone
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,13 +25,10 @@ import numpy as np
 import xarray as xr
 
 from experiments.analysis.metrics import curve_of
-from experiments.runfile import saved_config
-from fdm.earth import radii_of_curvature
+from experiments.runfile import REFERENCE_TIME, saved_config
+from fdm.earth import compass_deg, enu_to_geodetic  # noqa: F401 - re-exported: the exports' conversions
 from experiments.analysis.outputs import atomic_path, write_text
 
-# The IMAV 2017 competition opened in Toulouse on 18 September 2017; the config has no date, and the
-# run's time 0 is put there so that Tacview shows a plausible day. Only the offsets are simulated.
-REFERENCE_TIME = datetime(2017, 9, 18, 10, 0, 0, tzinfo=timezone.utc)
 _COLOURS = ("Red", "Blue", "Green", "Orange", "Violet", "Yellow", "Cyan", "Grey")
 _KML_COLOURS = ("ff0000ff", "ffff0000", "ff00aa00", "ff0080ff", "ffff00aa", "ff00ffff", "ffffff00", "ff808080")
 
@@ -42,20 +37,6 @@ def origin_of(ds: xr.Dataset) -> tuple[float, float, float]:
     """(lat_deg, lon_deg, alt_m) of the run's ENU origin, from the config saved with it."""
     o = saved_config(ds.attrs).get("origin") or {}
     return float(o.get("lat_deg", 43.5649)), float(o.get("lon_deg", 1.4816)), float(o.get("alt_m", 150.0))
-
-
-def enu_to_geodetic(east_m, north_m, up_m, origin: tuple[float, float, float]):
-    """Flat-earth conversion around `origin`: (lat_deg, lon_deg, alt_m) arrays."""
-    lat0, lon0, alt0 = origin
-    r_m, r_n = radii_of_curvature(lat0)
-    lat = lat0 + np.degrees(np.asarray(north_m, dtype=float) / r_m)
-    lon = lon0 + np.degrees(np.asarray(east_m, dtype=float) / (r_n * math.cos(math.radians(lat0))))
-    return lat, lon, alt0 + np.asarray(up_m, dtype=float)
-
-
-def compass_deg(enu_rad):
-    """ENU angle (counter-clockwise from east) -> compass heading in [0, 360) degrees."""
-    return np.mod(90.0 - np.degrees(enu_rad), 360.0)
 
 
 def _attitude(ds: xr.Dataset):

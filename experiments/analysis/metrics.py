@@ -16,8 +16,9 @@ import scipy.optimize
 import xarray as xr
 from scipy.spatial import cKDTree
 
-from autopilot.curves import Circle, curve_from_params
-from experiments.runfile import HOLD_VARS, Status, curve_center_en_m, in_steady_window, reference_radius_m, status_of
+from autopilot.curves import Circle
+from experiments.runfile import (HOLD_VARS, Status, curve_center_en_m, in_steady_window, nominal_curve,
+                                 reference_radius_m, status_of)
 from formation.consensus import DENSE_RATE_MAX_EDGES, edge_modes, incidence_matrix, predicted_rates, rates_from_eigenvalues
 
 # measured rates are fitted on the linear, unsaturated part of each mode's decay
@@ -294,11 +295,8 @@ def last_rejoin(ds: xr.Dataset, engage_s: float) -> float | None:
 
 
 def curve_of(ds: xr.Dataset):
-    """The run's nominal curve (autopilot.curves); a circle from the circle_* attributes for runs saved
-    before curves were recorded."""
-    if "curve_json" in ds.attrs:
-        return curve_from_params(json.loads(ds.attrs["curve_json"]))
-    return Circle(curve_center_en_m(ds.attrs), reference_radius_m(ds.attrs))
+    """The run's nominal curve (autopilot.curves; runfile.nominal_curve of its attributes)."""
+    return nominal_curve(ds.attrs)
 
 
 def curve_errors(ds: xr.Dataset) -> np.ndarray:

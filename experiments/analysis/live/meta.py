@@ -1,7 +1,7 @@
 """What the live outputs read from a run's metadata: origin, curve, ids, edges, roles.
 
-Reuses the exports' geodetic origin and the metrics' curve (both read the dataset attrs only, so the
-metadata dict stands in for a dataset here).
+Reuses the exports' geodetic origin and the saved run's curve (both read the dataset attrs only, so the
+metadata dict stands in for a dataset here). Light to import (no xarray): the output server imports it.
 """
 
 from __future__ import annotations
@@ -11,8 +11,8 @@ from types import SimpleNamespace
 
 import yaml
 
-from experiments.analysis.export import enu_to_geodetic, origin_of
-from experiments.analysis.metrics import curve_of
+from experiments.runfile import nominal_curve
+from fdm.earth import enu_to_geodetic
 
 GEODETIC = "_geodetic"  # a rows key: (origin, (lat, lon, alt)) worked out once for every output of a frame
 ROLE_COLOURS = {"tail": "Blue", "head": "Red", "relay": "Green", "free": "Grey"}
@@ -32,6 +32,8 @@ def origin(meta: dict) -> tuple[float, float, float]:
     if "config_yaml" in meta:
         block = _origin_block(meta["config_yaml"])
         if block is None:
+            from experiments.analysis.export import origin_of  # a config that is not a plain mapping: rare
+
             return origin_of(_as_dataset(meta))
         o = block.get("origin") or {}
         return float(o.get("lat_deg", 43.5649)), float(o.get("lon_deg", 1.4816)), float(o.get("alt_m", 150.0))
@@ -57,7 +59,7 @@ def _origin_block(text: str) -> dict | None:
 def curve(meta: dict):
     """The run's nominal curve, or None when the metadata has neither curve_json nor the curve_* (or older circle_*) attrs."""
     try:
-        return curve_of(_as_dataset(meta))
+        return nominal_curve(meta)
     except KeyError:
         return None
 

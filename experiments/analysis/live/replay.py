@@ -9,11 +9,15 @@ from __future__ import annotations
 import contextlib
 import pickle
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import xarray as xr
 
 from experiments.analysis.live.pacing import Pacer
 from experiments.analysis.live.worker import ChildOutputs, can_fork
+
+if TYPE_CHECKING:  # datasets are only read here: the output server imports this package without xarray
+    import xarray as xr
 
 
 def meta_of(ds: xr.Dataset) -> dict:

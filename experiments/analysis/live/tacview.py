@@ -28,7 +28,8 @@ import time
 
 import numpy as np
 
-from experiments.analysis.export import REFERENCE_TIME, compass_deg, enu_to_geodetic
+from experiments.runfile import REFERENCE_TIME
+from fdm.earth import compass_deg, enu_to_geodetic
 from experiments.analysis.live import meta as M
 from experiments.analysis.live.spec import TACVIEW_HOST, TACVIEW_PORT
 

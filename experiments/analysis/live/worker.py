@@ -41,7 +41,7 @@ import time
 import numpy as np
 
 from experiments.analysis.live import meta as M
-from experiments.analysis.export import enu_to_geodetic
+from fdm.earth import enu_to_geodetic
 from experiments.analysis.live.pacing import LAG_ABS_S, LAG_REL
 
 _LAYOUT, _FRAME, _SLOT = 1.0, 2.0, 3.0
