@@ -36,7 +36,13 @@ class LiveOutput(Protocol):
     """A stream of the run as it is logged. open() once with the run's metadata (the dataset attrs
     of timeseries.nc plus "aircraft_ids": list[int] and "edges": list[(tail_id, head_id)]), frame() once
     per logged row (rows[name]: one value per aircraft of each logged variable, SI units; edge_error_rad:
-    one per edge), close() once. An output never changes what the simulation computes."""
+    one per edge), close() once. An output never changes what the simulation computes.
+
+    Optional, for the output process (worker.py), which gets the output pickled before open() (so
+    a class it can import, not one of the main script): frames(t_s (K,), rows name -> (K, n),
+    edge_error_rad (K, E)), the stream of K frame() calls at once (the rows are views: copy what is
+    kept); hold and flush() (frames queued while hold is true go at flush()); defer_open (set
+    before open(): open() does only what may fail, finish_open() the rest, after the run is told)."""
 
     def open(self, meta: dict) -> None: ...
 
