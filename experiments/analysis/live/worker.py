@@ -46,6 +46,7 @@ from experiments.analysis.live.pacing import LAG_ABS_S, LAG_REL
 
 _LAYOUT, _FRAME, _SLOT = 1.0, 2.0, 3.0
 _HEADER = 4  # float64s: kind, payload size (floats or bytes) or slot, t_s, handoff wall time
+_SLOT_HEAD = struct.Struct("<4d")
 _PIPE_BYTES = 1 << 20  # the most frames the run may be ahead of the child (Linux; the kernel default elsewhere)
 RING_BYTES = 1 << 20  # the shared ring's frames: the most the run may be ahead of the child
 RING_SLOTS = 64  # at most this many frames in the ring
@@ -322,15 +323,15 @@ class ChildOutputs:
             self.frame(t_s, {name: logs[name][i] for name in names}, edge_log[i])
             return
         try:
-            slots = self._slots
-            k = len(slots)
-            if self._put - int(self._taken[0]) >= k:
+            views = self._slot_views
+            k = len(views)
+            put = self._put
+            if put - self._taken_mv[0] >= k:
                 self._wait_ring(k - 1)
-            np.copyto(slots[self._put % k], table[i])
-            head = self._head
-            head[1], head[2], head[3] = self._put % k, t_s, time.perf_counter()
-            self._put += 1
-            os.write(self._w, head)  # 32 bytes: one atomic write into a pipe
+            slot = put % k
+            np.copyto(views[slot], table[i])
+            self._put = put + 1
+            os.write(self._w, _SLOT_HEAD.pack(_SLOT, slot, t_s, time.perf_counter()))  # one atomic pipe write
         except BrokenPipeError:
             self._broken = True
             print("live: the output process stopped; the run goes on without live output",
@@ -357,6 +358,7 @@ class ChildOutputs:
             os.ftruncate(ring_fd, RING_BYTES + 8)
             self._ring = mmap.mmap(ring_fd, RING_BYTES + 8)
             self._taken = np.frombuffer(self._ring, dtype=np.int64, count=1)
+            self._taken_mv = memoryview(self._ring)[:8].cast("q")  # the same count, read without NumPy
             try:
                 err_fd = sys.stderr.fileno()
             except (AttributeError, ValueError, OSError):
@@ -413,6 +415,7 @@ class ChildOutputs:
         slots = min(RING_SLOTS, RING_BYTES // max(8 * total, 1)) if self._ring is not None else 0
         self._slots = np.frombuffer(self._ring, dtype=float, count=slots * total, offset=8).reshape(slots, total) \
             if slots else None
+        self._slot_views = list(self._slots) if self._slots is not None else []
         self._head = np.array([_SLOT, 0.0, 0.0, 0.0])
         lay = pickle.dumps((names, sizes, n_edges, slots), protocol=pickle.HIGHEST_PROTOCOL)
         head = np.array([_LAYOUT, len(lay), 0.0, 0.0])
