@@ -92,12 +92,15 @@ class _Server:
                                      stdin=subprocess.DEVNULL, env=env, cwd=root)
         theirs.close()
         self.sock = ours
+        self.owner = os.getpid()
         atexit.register(self.stop)
 
     @classmethod
     def get(cls) -> "_Server":
         with cls._lock:
-            if cls._instance is None or cls._instance.proc.poll() is not None:
+            s = cls._instance
+            # a process forked from the one that started the server has a server of its own
+            if s is None or s.owner != os.getpid() or s.proc.poll() is not None:
                 cls._instance = _Server()
             return cls._instance
 
