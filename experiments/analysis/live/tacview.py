@@ -39,22 +39,31 @@ _FIRST_AIRCRAFT = 0x101  # Tacview ids are hexadecimal; 0 is the global object
 _FIRST_WAYPOINT = 0x10001
 
 
-_DIGIT_PAIRS = np.frombuffer(b"".join(b"%02d" % i for i in range(100)) + b".\0", dtype=np.uint16)  # 100: the point
-_INT_DIGITS = 6  # the fixed-point formatter's integer digits (larger numbers take the % template)
 _MARK = "\x01"  # leads each frame's copy of the template in frames()' stacked formatter
 FIXED_POINT_FROM = 200  # numbers in a frame from which FixedPointText is cheaper than the template (~25 aircraft)
 
 
-def _byte_mask(keep) -> np.uint64:
-    """8 bytes, 0xFF where kept, as one uint64 (an AND over a row's 8 columns)."""
-    return np.frombuffer(np.where(np.asarray(keep, dtype=bool), 0xFF, 0).astype(np.uint8).tobytes(), dtype=np.uint64)[0]
+def _digits(width: int) -> np.ndarray:
+    """ASCII digits of 0 .. 10**width - 1, zero-padded: (10**width, width) uint8."""
+    g = np.arange(10 ** width)
+    return np.stack([g // 10 ** (width - 1 - j) % 10 for j in range(width)], axis=1).astype(np.uint8) + ord("0")
 
 
-# the kept bytes of a number's first 8 columns [sign, -, 6 integer digits], by sign and digit count
-_LEAD_MASKS = np.array([_byte_mask([neg, 0] + [0] * (_INT_DIGITS - nd) + [1] * nd)
-                        for neg in (0, 1) for nd in range(1, _INT_DIGITS + 1)], dtype=np.uint64)
-_MINUS = np.frombuffer(b"-" + bytes(7), dtype=np.uint64)[0]
-_THRESHOLDS = 10 ** np.arange(1, _INT_DIGITS, dtype=np.int64)  # 10 .. 10**5: one more digit at each
+def _words(texts) -> np.ndarray:
+    """Texts of at most 4 bytes, each right-aligned in a uint32 word (native order, as the grid is read)."""
+    return np.frombuffer(b"".join(x.rjust(4, b"\0") for x in texts), dtype=np.uint32).copy()
+
+
+# the integer part x < 10**6 as two words [sign, x // 1000] [x % 1000, point], the sign just before the
+# first digit: the first word by q = x // 100 and the sign (index 2 q + sign), the second by
+# t = x if x < 1000 else 1000 + x % 1000, the sign, and a point or not (index 4000 * (p == 0) + 2 t + sign)
+_HI = _words([(b"-" if s and q else b"") + (b"%d" % (q // 10) if q >= 10 else b"") for q in range(10000) for s in (0, 1)])
+_LO = _words([((b"-" if s and t < 100 else b"") + b"%d" % t if t < 1000 else b"%03d" % (t - 1000)).rjust(3, b"\0")
+              + point for point in (b".", b"\0") for t in range(2000) for s in (0, 1)])  # without a point: NUL
+_FRAC = np.zeros((5, 10000, 4), dtype=np.uint8)  # by (j, g): the first j of g's 4 digits (zero-padded)
+for _j in range(1, 5):
+    _FRAC[_j, :, :_j] = _digits(4)[:, :_j]
+_FRAC = _FRAC.reshape(-1).view(np.uint32)
 
 
 class FixedPointText:
@@ -64,61 +73,125 @@ class FixedPointText:
     rint(|x| * 10**p), which can differ from `%`'s exact decimal rounding by one unit in the last
     digit when x * 10**p falls within a rounding error of a half; the text is as precise.
 
-    Layout: one row of bytes per number: its preceding literal right-aligned in a multiple of 8
-    columns, then three 8-byte words [sign, -, 6 integer digits], [point, -, 6 decimals],
-    [2 decimals, - x 6]. The digits go in as pairs (uint16 columns from a 100-entry table); an AND
-    of each word with a byte mask (by sign and digit count for the first, by the number's decimals
-    for the others) turns what is not shown into NUL bytes, and the row bytes without the NULs are
-    the text."""
+    Layout: a grid of 4-byte words, NUL where nothing is shown. Each number has the words
+    [sign and 3 integer digits] [3 integer digits, point], [4 decimals] if p > 0, [4 more] if p > 4,
+    taken from tables of words (leading zeros, a missing point and the decimals past p are NUL in
+    them) and scattered into the grid at each call. A literal fills the NUL bytes left at the end of
+    the previous number's last word (OR-ed in), then whole words of its own, left-aligned, so that a
+    number's NULs are one run. The grid's bytes without the NULs are the text."""
 
     def __init__(self, template: str):
         parts = re.split(r"%\.(\d)f", template)
         if "%" in "".join(parts[0::2]).replace("%%", "") or "\0" in template:
             raise ValueError("FixedPointText takes %.<p>f specifiers only, and no NUL")
         literals = [x.replace("%%", "%").encode() for x in parts[0::2]]
-        prec = np.array([int(x) for x in parts[1::2]], dtype=np.int64)
-        if len(prec) and prec.max() > 8:
+        prec = [int(x) for x in parts[1::2]]
+        if prec and max(prec) > 8:
             raise ValueError("at most 8 decimals")
-        n = len(prec)
+        n = self.n = len(prec)
         self.tail = literals[-1]
-        w = -(-max((len(x) for x in literals[:-1]), default=0) // 8) * 8
-        self._chars = np.zeros((n, w + 24), dtype=np.uint8)
-        if n:
-            self._chars[:, :w] = np.frombuffer(b"".join(x.rjust(w, b"\0") for x in literals[:-1]),
-                                               dtype=np.uint8).reshape(n, w)
-        words = self._chars.view(np.uint64)
-        self._lead = words[:, w // 8]
-        self._frac = words[:, w // 8 + 1:w // 8 + 3]
-        by_prec = np.array([[_byte_mask([p > 0, 0] + [j < p for j in range(6)]), _byte_mask([p > 6, p > 7] + [0] * 6)]
-                            for p in range(9)], dtype=np.uint64)
-        self._frac_mask = by_prec[prec].reshape(n, 2)
-        self._pairs = self._chars.view(np.uint16)[:, w // 2 + 1:w // 2 + 9]  # 3 integer pairs, point, 4 decimal pairs
-        self._idx = np.full((n, 8), 100, dtype=np.intp)
+        # the grid: each literal's first bytes in the previous number's free bytes, the rest in words
+        chunks, pos, last_or = [], [], [0] * n
+        word, free = 0, 0
+        for i, lit in enumerate(literals):
+            if free and lit[:free]:
+                head = lit[:free]
+                last_or[i - 1] = int.from_bytes(bytes(4 - free) + head.ljust(free, b"\0"), sys.byteorder)
+            rest = lit[free:]
+            k = -(-len(rest) // 4)
+            chunks.append(rest.ljust(4 * k, b"\0"))
+            word += k
+            if i == n:
+                break
+            p = prec[i]
+            m = 2 + (p > 0) + (p > 4)
+            pos.append(word)
+            chunks.append(bytes(4 * m))
+            word += m
+            free = 1 if p == 0 else (-p) % 4
+        self._size = 4 * word
+        self._grid = np.frombuffer(b"".join(chunks) + bytes(4), dtype=np.uint8).copy()
+        self._words = self._grid.view(np.uint32)
+        trash = word  # a word past the text: where the decimal words a number does not have go
+        prec = np.array(prec, dtype=np.int64)
+        pos = np.array(pos, dtype=np.intp)
+        last_or = np.array(last_or, dtype=np.uint32)
+        self._pos_hi, self._pos_lo = pos, pos + 1
+        self._pos_frac = np.where(prec > 0, pos + 2, trash)
+        self._five = np.flatnonzero(prec > 4)  # the numbers with a second decimal word
+        self._all_five = len(self._five) == n
+        self._pos_frac2 = (pos + 3)[self._five]
         self._scale = 10.0 ** prec
-        self._shift = 10 ** (8 - prec)  # every number with 8 decimals, the last 8 - p of them not shown
-        self._limit = 10.0 ** (_INT_DIGITS + 8) / self._shift
+        self._shift = 10.0 ** (8 - prec)  # every number with 8 decimals, the last 8 - p of them not shown
+        self._lo_off = np.where(prec == 0, 4000, 0).astype(np.int32) if (prec == 0).any() else None
+
+        def ored(mask):
+            x = np.where(mask, last_or, 0).astype(np.uint32)
+            return x if x.any() else None
+        self._lo_or = ored(prec == 0)
+        self._frac_or = ored((prec > 0) & (prec < 4))
+        self._frac2_or = ored(prec > 4)
+        if self._frac2_or is not None:
+            self._frac2_or = self._frac2_or[self._five]
+        self._frac_off = (10000 * np.minimum(prec, 4)).astype(np.int32)
+        self._frac2_off = (10000 * (prec[self._five] - 4)).astype(np.int32)
+        self._a, self._b = np.empty(n), np.empty(n)
+        self._x, self._q, self._t, self._f, self._g = (np.empty(n, dtype=np.int32) for _ in range(5))
+        self._s = np.empty(n, dtype=bool)
+        self._w = np.empty(n, dtype=np.uint32)
 
     def __call__(self, v: np.ndarray) -> bytes | None:
         """The text for these values (finite), or None when one is too large for the layout."""
-        k = np.rint(np.abs(v) * self._scale)
-        if not (k < self._limit).all():
+        if not self.n:
+            return self.tail
+        a, b, x, q, t, f, g, w = self._a, self._b, self._x, self._q, self._t, self._f, self._g, self._w
+        np.multiply(np.abs(v), self._scale, out=a)
+        np.rint(a, out=a)
+        a *= self._shift  # rint(|v| * 10**p) * 10**(8 - p): exact below 10**14
+        if not a.max() < 1e14:  # the integer part below 10**6 (NaN: not)
             return None
-        x = k.astype(np.int64)
-        x *= self._shift
-        idx = self._idx
-        for col in (7, 6, 5, 4):
-            np.divmod(x, 100, out=(x, idx[:, col]))
-        code = np.searchsorted(_THRESHOLDS, x, side="right")  # integer digits - 1
-        code += np.signbit(v) * _INT_DIGITS
-        for col in (2, 1):
-            np.divmod(x, 100, out=(x, idx[:, col]))
-        idx[:, 0] = x
-        self._pairs[...] = _DIGIT_PAIRS[idx]
-        lead = self._lead
-        lead |= _MINUS
-        lead &= _LEAD_MASKS[code]
-        self._frac &= self._frac_mask
-        return self._chars.tobytes().translate(None, b"\0") + self.tail
+        np.divide(a, 1e8, out=b)
+        np.floor(b, out=b)  # the integer part (exact: a is an integer below 2**53)
+        np.copyto(x, b, casting="unsafe")
+        b *= 1e8
+        a -= b  # the 8 decimals as an integer
+        np.copyto(f, a, casting="unsafe")
+        s = np.signbit(v, out=self._s)
+        words, take = self._words, np.take
+        np.floor_divide(x, 100, out=q)
+        np.add(q, q, out=t)
+        t += s
+        words[self._pos_hi] = take(_HI, t, out=w, mode="clip")
+        q //= 10  # x // 1000
+        q -= 1
+        np.maximum(q, 0, out=q)
+        q *= 1000
+        np.subtract(x, q, out=t)  # x if x < 1000 else 1000 + x % 1000
+        t += t
+        t += s
+        if self._lo_off is not None:
+            t += self._lo_off
+        take(_LO, t, out=w, mode="clip")
+        if self._lo_or is not None:
+            w |= self._lo_or
+        words[self._pos_lo] = w
+        # decimals: g = f // 10**4 the first 4, f - 10**4 g the last 4; the table keeps min(p, 4), p - 4
+        np.floor_divide(f, 10000, out=g)
+        np.add(g, self._frac_off, out=t)
+        take(_FRAC, t, out=w, mode="clip")
+        if self._frac_or is not None:
+            w |= self._frac_or
+        words[self._pos_frac] = w
+        if len(self._five):
+            g *= 10000
+            f -= g
+            last = f if self._all_five else f[self._five]
+            last += self._frac2_off
+            last = take(_FRAC, last, mode="clip")
+            if self._frac2_or is not None:
+                last |= self._frac2_or
+            words[self._pos_frac2] = last
+        return self._grid[:self._size].tobytes().translate(None, b"\0")
 
 
 def host_handshake(host_name: str) -> bytes:
