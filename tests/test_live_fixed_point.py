@@ -1,5 +1,6 @@
 """Tacview's fixed-point frame text (experiments/analysis/live/tacview.py FixedPointText): the `%`
-template's text, to a unit of the last digit at most, and a large fleet's stream read back."""
+template's text, to a unit of the last digit at most; the bytes of the former formatter (kept here as
+the reference) for random templates and values; and a large fleet's stream read back."""
 
 import random
 import re

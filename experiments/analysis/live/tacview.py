@@ -145,7 +145,8 @@ class FixedPointText:
         if not self.n:
             return self.tail
         a, b, x, q, t, f, g, w = self._a, self._b, self._x, self._q, self._t, self._f, self._g, self._w
-        np.multiply(np.abs(v), self._scale, out=a)
+        np.abs(v, out=a)
+        a *= self._scale
         np.rint(a, out=a)
         a *= self._shift  # rint(|v| * 10**p) * 10**(8 - p): exact below 10**14
         if not a.max() < 1e14:  # the integer part below 10**6 (NaN: not)
