@@ -203,3 +203,18 @@ def test_stacked_tacview_template_has_the_bytes_of_the_old_formatter():
                 "heading_rad": rng.uniform(-4, 4, (16, n)), "radius_cmd_m": rng.normal(80, 5, (16, n))}
         v = out._values(rows, rng.normal(0, 0.3, (16, n - 1))).ravel()
         assert new(v) == old(v)
+
+
+def test_a_formatter_of_copies_is_the_formatter_of_the_repeated_template():
+    """FixedPointText(t, copies=K) (three copies laid out, the middle one repeated) gives the text of
+    FixedPointText(t * K), for literals that do and do not fill a number's free bytes."""
+    rng = random.Random(7)
+    for _ in range(200):
+        n = rng.randint(0, 6)
+        lits = ["".join(rng.choice("ab,|=\n#\x01") for _ in range(rng.randint(0, 12))) for _ in range(n + 1)]
+        t = "".join(lit + f"%.{rng.randint(0, 8)}f" for lit in lits[:-1]) + lits[-1]
+        for k in (1, 2, 3, 4, 5, 16):
+            whole, copies = FixedPointText(t * k), FixedPointText(t, copies=k)
+            for _ in range(3):
+                v = np.array([rng.choice([-1, 1]) * 10 ** rng.uniform(-9, 6.1) for _ in range(n * k)])
+                assert copies(v) == whole(v), (t, k)

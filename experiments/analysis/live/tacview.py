@@ -20,6 +20,7 @@ plus up_m) and the commanded radius, degrees for phase errors.
 from __future__ import annotations
 
 import errno
+import functools
 import re
 import selectors
 import socket
@@ -67,6 +68,44 @@ for _j in range(1, 5):
 _FRAC = _FRAC.reshape(-1).view(np.uint32)
 
 
+@functools.lru_cache(maxsize=8)
+def _layout(template: str):
+    """FixedPointText's layout of a template: (grid bytes with a spare word, each number's first word,
+    precisions, the bytes OR-ed into each number's last word, the text's words, the last literal).
+    Kept for the last few templates (frames() makes its stacked formatters from the same one); the
+    arrays are not to be changed."""
+    parts = re.split(r"%\.(\d)f", template)
+    if "%" in "".join(parts[0::2]).replace("%%", "") or "\0" in template:
+        raise ValueError("FixedPointText takes %.<p>f specifiers only, and no NUL")
+    literals = [x.replace("%%", "%").encode() for x in parts[0::2]]
+    prec = [int(x) for x in parts[1::2]]
+    if prec and max(prec) > 8:
+        raise ValueError("at most 8 decimals")
+    n = len(prec)
+    # the grid: each literal's first bytes in the previous number's free bytes, the rest in words
+    chunks, pos, last_or = [], [], [0] * n
+    word, free = 0, 0
+    for i, lit in enumerate(literals):
+        if free and lit[:free]:
+            head = lit[:free]
+            last_or[i - 1] = int.from_bytes(bytes(4 - free) + head.ljust(free, b"\0"), sys.byteorder)
+        rest = lit[free:]
+        k = -(-len(rest) // 4)
+        chunks.append(rest.ljust(4 * k, b"\0"))
+        word += k
+        if i == n:
+            break
+        p = prec[i]
+        m = 2 + (p > 0) + (p > 4)
+        pos.append(word)
+        chunks.append(bytes(4 * m))
+        word += m
+        free = 1 if p == 0 else (-p) % 4
+    grid = np.frombuffer(b"".join(chunks) + bytes(4), dtype=np.uint8).copy()
+    return (grid, np.array(pos, dtype=np.intp), np.array(prec, dtype=np.int64), np.array(last_or, dtype=np.uint32),
+            word, literals[-1])
+
+
 class FixedPointText:
     """A `%` template of fixed-point numbers only (`%.<p>f`, p <= 8), filled from an array by NumPy:
     the same text as `template % tuple(values)` for finite values below 10**6 (Python formats one
@@ -81,42 +120,28 @@ class FixedPointText:
     the previous number's last word (OR-ed in), then whole words of its own, left-aligned, so that a
     number's NULs are one run. The grid's bytes without the NULs are the text."""
 
-    def __init__(self, template: str):
-        parts = re.split(r"%\.(\d)f", template)
-        if "%" in "".join(parts[0::2]).replace("%%", "") or "\0" in template:
-            raise ValueError("FixedPointText takes %.<p>f specifiers only, and no NUL")
-        literals = [x.replace("%%", "%").encode() for x in parts[0::2]]
-        prec = [int(x) for x in parts[1::2]]
-        if prec and max(prec) > 8:
-            raise ValueError("at most 8 decimals")
-        n = self.n = len(prec)
-        self.tail = literals[-1]
-        # the grid: each literal's first bytes in the previous number's free bytes, the rest in words
-        chunks, pos, last_or = [], [], [0] * n
-        word, free = 0, 0
-        for i, lit in enumerate(literals):
-            if free and lit[:free]:
-                head = lit[:free]
-                last_or[i - 1] = int.from_bytes(bytes(4 - free) + head.ljust(free, b"\0"), sys.byteorder)
-            rest = lit[free:]
-            k = -(-len(rest) // 4)
-            chunks.append(rest.ljust(4 * k, b"\0"))
-            word += k
-            if i == n:
-                break
-            p = prec[i]
-            m = 2 + (p > 0) + (p > 4)
-            pos.append(word)
-            chunks.append(bytes(4 * m))
-            word += m
-            free = 1 if p == 0 else (-p) % 4
+    def __init__(self, template: str, copies: int = 1):
+        """copies: the text of `template * copies` (the layout is made for three copies at most and
+        the middle one repeated: the copies between the first and the last are alike)."""
+        grid, pos, prec, last_or, word, self.tail = _layout(template * min(copies, 3))
+        if copies > 3 and not len(pos):
+            grid, pos, prec, last_or, word, self.tail = _layout(template * copies)
+        elif copies > 3:
+            m = len(pos) // 3
+            a, b = int(pos[m]), int(pos[2 * m])  # the second copy's first number, the third's
+            period = b - a
+            words = grid.view(np.uint32)
+            grid = np.concatenate([words[:a], np.tile(words[a:b], copies - 2), words[b:]]).view(np.uint8)
+            shift = (np.arange(copies - 2) * period)[:, None]
+            pos = np.concatenate([pos[:m], (pos[m:2 * m] + shift).ravel(), pos[2 * m:] + (copies - 3) * period])
+            prec = np.concatenate([prec[:m], np.tile(prec[m:2 * m], copies - 2), prec[2 * m:]])
+            last_or = np.concatenate([last_or[:m], np.tile(last_or[m:2 * m], copies - 2), last_or[2 * m:]])
+            word += (copies - 3) * period
+        n = self.n = len(pos)
         self._size = 4 * word
-        self._grid = np.frombuffer(b"".join(chunks) + bytes(4), dtype=np.uint8).copy()
+        self._grid = grid.copy() if copies <= 3 else grid  # filled at each call: never the kept layout's
         self._words = self._grid.view(np.uint32)
         trash = word  # a word past the text: where the decimal words a number does not have go
-        prec = np.array(prec, dtype=np.int64)
-        pos = np.array(pos, dtype=np.intp)
-        last_or = np.array(last_or, dtype=np.uint32)
         self._pos_hi, self._pos_lo = pos, pos + 1
         self._pos_frac = np.where(prec > 0, pos + 2, trash)
         self._five = np.flatnonzero(prec > 4)  # the numbers with a second decimal word
@@ -357,7 +382,7 @@ class TacviewOutput:
                 k = 1 << ((len(fin) - i).bit_length() - 1)
                 f = self._stacked.get(k)
                 if f is None:
-                    f = self._stacked[k] = FixedPointText((_MARK + self._template) * k)
+                    f = self._stacked[k] = FixedPointText(_MARK + self._template, copies=k)
                 rows = fin[i:i + k]
                 text = f((v[rows[0]:rows[0] + k] if rows[-1] - rows[0] == k - 1 else v[rows]).ravel())
                 if text is not None:  # else a number of 10**6 or more: frame by frame below
