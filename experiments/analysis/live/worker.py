@@ -606,7 +606,7 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
     os.set_blocking(r, False)
     for o in live:
         if hasattr(o, "hold"):
-            o.hold = False  # a batch is sent whole at the end of the call
+            o.hold = True  # a batch goes out at its flush(): MAVLink fills its datagrams across the frames
     head = np.empty(_HEADER)
     head_view = memoryview(head).cast("B")
     peek = np.empty(_HEADER)
@@ -662,13 +662,14 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
                 many = getattr(o, "frames", None)
                 if many is not None and n > 1:  # one frame goes the frame() way (cheaper alone)
                     many(ts, batch_rows, edges)
-                    continue
-                for k in range(n):
-                    if hasattr(o, "hold"):
-                        o.hold = k < n - 1
-                    o.frame(float(ts[k]), {name: v[k] if name != M.GEODETIC else
-                                           (v[0], tuple(x[k] for x in v[1])) for name, v in batch_rows.items()},
-                            edges[k])
+                else:
+                    for k in range(n):
+                        o.frame(float(ts[k]), {name: v[k] if name != M.GEODETIC else
+                                               (v[0], tuple(x[k] for x in v[1])) for name, v in batch_rows.items()},
+                                edges[k])
+                flush = getattr(o, "flush", None)
+                if flush is not None:
+                    flush()
             except Exception as e:  # noqa: BLE001 - one output failing never stops the run
                 live.remove(o)
                 print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr, flush=True)
