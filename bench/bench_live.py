@@ -13,19 +13,25 @@
    run pays when a core is free for the output process; on a machine without one, the output
    process's CPU comes on top; the output process's CPU is its own count, sent with its report). The
    machine's load average is printed with each case.
-2. Pacing at --speed 1: imav2017 (kinematic, its full 150 s) streamed live to both outputs with the
+2. The whole `dcfsim run` command on the 100-aircraft fleet (`--only command`), with and without
+   `--live tacview --live mavlink --speed 0`, new processes each time (the output server's start is in
+   it; the client connects when it can, so it may miss the first frames and get them as the join).
+3. Pacing at --speed 1: imav2017 (kinematic, its full 150 s) streamed live to both outputs with the
    client and listener reading; the error is (wall - simulated) / simulated between the first and
    the last frame sent.
+   Also printed for each cost case: the CPU of the client and the listener (the same 2 cores), the
+   simulating process's page faults and involuntary context switches, with and without live.
 
-    python bench/bench_live.py [--quick] [--repeats 5] [--no-pace] [--in-process]
+    python bench/bench_live.py [--quick] [--repeats 5] [--no-pace] [--in-process] [--only CASE]
 
-Measured (branch live100: the rows through a shared ring, MAVLink's position messages as one buffer,
-Tacview's large frames by FixedPointText; `--no-pace --only kinematic --repeats 7`, main and the branch in
-turns, twice each, load average 0.7-1.3 on 2 cores): 100 aircraft 1.35 (1.21-1.48) and 1.26 (1.19-1.65)
-against main's 1.30 (0.84-1.84) and 1.66 (1.08-2.29); the run's own process 12.7 and 11.1 % (main 11.9 and
-23.3 %); the output process 0.53-0.61 ms CPU a frame (main 0.92-0.96). imav2017 6-DOF (`--only sixdof
---repeats 5`): 0.99 (0.86-1.22), main 1.14 (0.87-1.37). Not yet within 1.10 at 100 aircraft: see
-docs/performance.md (the fork's copy-on-write of the run's logs, and 2 cores shared with the readers).
+Measured (2026-12-17, session 5: the output server, the row table, batches of 16 with the fill nap,
+`frames()` in both outputs; load average 0.6-1.5 on 2 cores, this VM's host noisy): 100 aircraft
+(`--no-pace --only kinematic`) medians 1.097, 1.113, 1.063, 1.123 and 1.204 (21 pairs each for the last
+two), 1.086, 1.110; the run's own process 4.2-6.0 % of the run (open 7-10 ms, 12-15 us a frame, close
+10-14 ms); the output process 0.25-0.29 ms CPU a frame; the client and listener 0.05-0.06 s CPU a run.
+The whole command (`--only command --repeats 7`): 1.083 (0.78-1.11). imav2017 6-DOF (`--only sixdof
+--repeats 5`): 1.063 (0.86-1.23), 0.950 (0.85-1.83). Pacing: -0.000 % of frames sent over 150 s,
++0.185 % on the run's side. docs/performance.md has the account.
 """
 
 from __future__ import annotations
@@ -134,6 +140,17 @@ class Watchers:
         return [TacviewOutput(port=self.tcp_port, wait_for_clients=1, wait_timeout_s=30),
                 MavlinkOutput(port=self.udp_port, rate_hz=rate_hz)]
 
+    def cpu_s(self) -> float:
+        """The CPU seconds the client and the listener have used so far (Linux /proc; 0 elsewhere)."""
+        total = 0.0
+        for proc in (self.reader, self.listener):
+            try:
+                fields = Path(f"/proc/{proc.pid}/stat").read_text().rsplit(")", 1)[1].split()
+                total += (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+            except (OSError, ValueError, IndexError):
+                pass
+        return total
+
     def got(self) -> str:
         """What the client and the listener received from the last stream."""
         frames, nbytes = self.reader.stdout.readline().split()
@@ -199,26 +216,39 @@ def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None
     ratios, loop_ratios, cpu_ratios, plain_s, live_s, child_cpu, got = [], [], [], [], [], [], ""
     spent = {"open": [], "frames": [], "close": []}
     faults = {False: [], True: []}
+    preempted = {False: [], True: []}
+    readers_cpu = []
+    cpus = {True: [], False: []}
+
+    def pair_cpu(live):
+        return cpus[live]
+
     load0 = os.getloadavg()[0]
     for k in range(repeats):
         pair = {}
         for live in ((False, True) if k % 2 == 0 else (True, False)):
             obs = [_Timed(watchers.outputs(), speed=0, process=process)] if live else []
             f0 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+            v0 = resource.getrusage(resource.RUSAGE_SELF).ru_nivcsw
+            w0 = watchers.cpu_s()
             c0, t0 = time.process_time(), time.perf_counter()
             res = simulate(cfg, config_yaml=config_yaml, observers=obs)
             pair[live] = (time.perf_counter() - t0, res.loop_s, time.process_time() - c0)
             faults[live].append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - f0)
+            preempted[live].append(resource.getrusage(resource.RUSAGE_SELF).ru_nivcsw - v0)
             if live:
                 child_cpu.append(obs[0].stats.get("cpu_s", 0.0))  # the output process's own count, in its report
                 for part, v in obs[0].spent.items():
                     spent[part].append(v)
                 got = watchers.got()
+                readers_cpu.append(watchers.cpu_s() - w0)
         ratios.append(pair[True][0] / pair[False][0])
         loop_ratios.append(pair[True][1] / pair[False][1])
         cpu_ratios.append(pair[True][2] / pair[False][2])
         plain_s.append(pair[False][0])
         live_s.append(pair[True][0])
+        cpus[True].append(pair[True][2])
+        cpus[False].append(pair[False][2])
     frames = res.dataset.sizes["time"]
     print(f"{label}: {frames} logged frames; simulate {statistics.median(plain_s):.3f} s without live, "
           f"{statistics.median(live_s):.3f} s with (medians of {repeats} pairs)")
@@ -232,8 +262,13 @@ def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None
     print(f"  in the run's own process (medians): open {med['open'] * 1e3:.1f} ms, frames {med['frames'] * 1e3:.1f} ms "
           f"({med['frames'] / frames * 1e6:.0f} us per frame), close {med['close'] * 1e3:.1f} ms: "
           f"{sum(med.values()) / statistics.median(plain_s) * 100:.1f} % of the run without live")
+    print(f"  CPU per live run (medians): the simulating process {statistics.median(pair_cpu(True)):.3f} s "
+          f"(without live {statistics.median(pair_cpu(False)):.3f} s), the output process "
+          f"{statistics.median(child_cpu):.3f} s, the bench's client and listener {statistics.median(readers_cpu):.3f} s "
+          f"(a clock tick is {1 / os.sysconf('SC_CLK_TCK') * 1e3:.0f} ms)")
     print(f"  page faults of the simulating process (medians): {statistics.median(faults[True]):.0f} with live, "
-          f"{statistics.median(faults[False]):.0f} without")
+          f"{statistics.median(faults[False]):.0f} without; involuntary context switches (the process preempted): "
+          f"{statistics.median(preempted[True]):.0f} with live, {statistics.median(preempted[False]):.0f} without")
     print(f"  last stream: {got}; load average {load0:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
 
 
