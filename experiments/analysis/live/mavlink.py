@@ -301,6 +301,31 @@ def warm() -> None:
     FrameGroups([out._p["NAMED_VALUE_FLOAT"]], one, 1)
 
 
+def _position_ints(v, lat, lon, alt, up, gs, crs, climb, hdg_deg, throttle, lo, hi):
+    """The integer fields of GLOBAL_POSITION_INT and VFR_HUD into v (10, ...): lat, lon (degE7), alt,
+    relative_alt (mm), vx, vy, vz (cm/s), hdg (cdeg), VFR heading (deg), throttle (%), rounded and
+    clipped to their fields' ranges lo, hi by row, NaN as 0 (the same values as _clip_int, field by
+    field, in one pass)."""
+    np.multiply(lat, 1e7, out=v[0])
+    np.multiply(lon, 1e7, out=v[1])
+    np.multiply(alt, 1e3, out=v[2])
+    np.multiply(up, 1e3, out=v[3])
+    np.multiply(gs * np.sin(crs), 100.0, out=v[4])
+    np.multiply(gs * np.cos(crs), 100.0, out=v[5])
+    np.multiply(-climb, 100.0, out=v[6])
+    np.multiply(hdg_deg, 100.0, out=v[7])
+    v[8] = hdg_deg
+    if throttle is not None:
+        np.multiply(throttle, 100.0, out=v[9])
+    else:
+        v[9] = 0.0
+    np.rint(v, out=v)
+    np.maximum(v, lo, out=v)
+    np.minimum(v, hi, out=v)
+    np.copyto(v, 0.0, where=v != v)
+    return v
+
+
 def _clip_int(x, lo, hi, dtype):
     """Rounded, clipped to the field's range, NaN as 0 (np.clip keeps NaN; the cast would not)."""
     v = np.array(x, dtype=float)
@@ -625,24 +650,9 @@ class MavlinkOutput:
             a, e, size = groups.spans[0]  # GLOBAL_POSITION_INT's frame bytes 10-25 are lat, lon, alt, relative_alt
             frames = groups.buf[:, a:e].reshape(groups.cap, n, size)  # (int32), 26-31 vx, vy, vz (int16)
             self._gpi_i4, self._gpi_i2 = frames[:, :, 10:26].view("<i4"), frames[:, :, 26:32].view("<i2")
-        v = np.empty((10, P, n))  # the same values and roundings as _position, frame by frame
-        np.multiply(lat, 1e7, out=v[0])
-        np.multiply(lon, 1e7, out=v[1])
-        np.multiply(alt, 1e3, out=v[2])
-        np.multiply(up, 1e3, out=v[3])
-        np.multiply(gs * np.sin(crs), 100.0, out=v[4])
-        np.multiply(gs * np.cos(crs), 100.0, out=v[5])
-        np.multiply(-climb, 100.0, out=v[6])
-        np.multiply(hdg_deg, 100.0, out=v[7])
-        v[8] = hdg_deg
-        if "throttle" in rows:
-            np.multiply(take(rows["throttle"]), 100.0, out=v[9])
-        else:
-            v[9] = 0.0
-        np.rint(v, out=v)
-        np.maximum(v, self._lo[:, :, None], out=v)
-        np.minimum(v, self._hi[:, :, None], out=v)
-        np.copyto(v, 0.0, where=v != v)
+        v = _position_ints(np.empty((10, P, n)), lat, lon, alt, up, gs, crs, climb, hdg_deg,
+                           take(rows["throttle"]) if "throttle" in rows else None, self._lo[:, :, None],
+                           self._hi[:, :, None])  # as _position, frame by frame
         gpi, att, vfr = (b["p"][:P] for b in groups.blocks)
         gpi["time_boot_ms"] = ms[:, None]
         self._gpi_i4[:P] = v[0:4].transpose(1, 2, 0)
@@ -721,24 +731,8 @@ class MavlinkOutput:
         hdg_deg = np.mod(np.degrees(yaw_ned), 360.0)
         climb, p_rate, q_rate, r_rate = self._rates(t_s, rows)
         pitch = rows.get("pitch_rad")
-        v = self._ints  # the same values and roundings as _clip_int, field by field, in one pass
-        np.multiply(lat, 1e7, out=v[0])
-        np.multiply(lon, 1e7, out=v[1])
-        np.multiply(alt, 1e3, out=v[2])
-        np.multiply(rows["up_m"], 1e3, out=v[3])
-        np.multiply(gs * np.sin(crs), 100.0, out=v[4])
-        np.multiply(gs * np.cos(crs), 100.0, out=v[5])
-        np.multiply(-climb, 100.0, out=v[6])
-        np.multiply(hdg_deg, 100.0, out=v[7])
-        v[8] = hdg_deg
-        if "throttle" in rows:
-            np.multiply(rows["throttle"], 100.0, out=v[9])
-        else:
-            v[9] = 0.0
-        np.rint(v, out=v)
-        np.maximum(v, self._lo, out=v)
-        np.minimum(v, self._hi, out=v)
-        np.copyto(v, 0.0, where=v != v)
+        v = _position_ints(self._ints, lat, lon, alt, rows["up_m"], gs, crs, climb, hdg_deg, rows.get("throttle"),
+                           self._lo, self._hi)
         gpi, att, vfr = self._gpi, self._att, self._vfr
         gpi["time_boot_ms"] = ms
         for j, k in enumerate(("lat", "lon", "alt", "relative_alt", "vx", "vy", "vz", "hdg")):
