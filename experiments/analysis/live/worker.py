@@ -1,25 +1,26 @@
-"""Live outputs in a child process: the run only copies each row into a pipe; formatting and sending
-overlap the simulation on another core.
+"""Live outputs in an output process: the run only copies each row into shared memory; formatting and
+sending overlap the simulation on another core.
 
-Owns the child's life and the two pipes between the processes. The child is forked when the outputs
-open (it inherits the outputs as they were built, opens them, and says whether that worked; an
-open error is raised again in the parent). A run's recorder keeps its logs in memory the child
-shares (log_memory: an anonymous shared mapping made before the fork), so a logged row costs the
-parent one 4-float message in the pipe: kind, row, t_s, the wall time of the handoff (after a
-message with the logs' layout). Rows handed on one at a time (frame(), as a replay does) are
-copied into the next slot of a ring of shared memory instead (a layout message with the variable
-names and the ring's slots first, and again if they change); the child copies the slot out and
-counts it as free (a counter in the ring's first bytes, which the parent waits on when the ring is
-full). The child takes the frames waiting in the pipe together (up to HOLD_FRAMES), hands them to
-each output at once (its frames(), else frame() by frame) and sends them; when the pipe closes
-(the parent's close(), or the parent's death) it closes the outputs and reports back their
-counters and how late frames went out. A frame larger than the ring goes through the pipe itself
-(kind, payload size, t_s, handoff, then the values).
+Owns the output server, the output process's life and the two pipes between the processes. When
+the outputs open, the run's process asks the output server (_Server: started once a process) for
+an output process, handing it the outputs pickled, the pipes, the ring (a memfd) and its stderr;
+the output process opens the outputs and says whether that worked (an open error is raised again
+in the run's process). Each logged row is copied whole from the recorder's row table (logged())
+into the next slot of the ring, and a 4-float message goes into the pipe: kind, slot, t_s, the wall
+time of the handoff (a layout message with the variable names and the ring's slots first, and
+again if they change). Rows handed on as dicts (frame(), as a replay does) are concatenated into
+the slot instead. The output process copies the slots out and counts them as free (a counter in
+the ring's first bytes, which the run waits on when the ring is full), takes the frames waiting
+together (up to HOLD_FRAMES; at --speed 0 it naps for a batch to fill), hands them to each output
+at once (its frames(), else frame() by frame) and flushes; when the pipe closes (the run's close(),
+or its death) it closes the outputs and reports back their counters and how late frames went out.
+A frame larger than the ring goes through the pipe itself (kind, payload size, t_s, handoff, then
+the values).
 
-The child never outlives the parent: it exits on the pipe's end of file, it checks that its parent
-is still there while idle, it ignores Ctrl-C (the parent decides: close() drains, a second Ctrl-C
-kills the child), and the parent kills it at exit if it was never closed. An output that fails in
-the child is dropped with one line and the run goes on; so does the run if the child dies.
+The output process never outlives the run's: it exits on the pipe's end of file, it checks that
+the run's process is still there while idle, it ignores Ctrl-C (the run decides: close() drains, a
+second Ctrl-C kills it), and the run kills it at exit if it was never closed. An output that fails
+in it is dropped with one line and the run goes on; so does the run if the output process dies.
 """
 
 from __future__ import annotations
@@ -289,7 +290,8 @@ def _public(out) -> dict:
 
 
 class ChildOutputs:
-    """Several LiveOutputs run in a forked child; frame() costs the parent one copy and one write.
+    """Several LiveOutputs run in an output process (a fork of the output server); logged() and frame()
+    cost the run one copy and one write.
 
     After close(): stats = {"frames", "max_delay_s" (handoff to sent, wall seconds), "first_sent",
     "last_sent" (perf_counter wall times of the first and last frame sent), "first_t", "last_t",
