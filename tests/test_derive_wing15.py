@@ -14,7 +14,8 @@ import pytest
 from fdm.jsbsim_wing import DEFAULT_AIRCRAFT_DIR
 
 pytest.importorskip("aerosandbox")
-pytestmark = pytest.mark.slow  # about 30 s of vortex lattice and NeuralFoil
+# about 30 s of vortex lattice and NeuralFoil, once: the module stays on one xdist worker (its fixture is module-scoped)
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("derive_wing15")]
 
 
 @pytest.fixture(scope="module")
