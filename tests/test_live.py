@@ -141,6 +141,37 @@ def test_late_clients_get_the_objects_and_a_client_leaving_does_not_stop_the_run
     assert c.frames[-1][0] == pytest.approx(float(ds.time[-1]))
 
 
+class _Stamps:
+    """An output that notes the wall clock (perf_counter, the pacer's) at each frame it is handed."""
+
+    def __init__(self):
+        self.t_s, self.wall = [], []
+
+    def open(self, meta):
+        pass
+
+    def frame(self, t_s, rows, edge_error_rad):
+        self.wall.append(time.perf_counter())
+        self.t_s.append(t_s)
+
+    def close(self):
+        pass
+
+
+def _assert_on_schedule(t_s, wall, speed):
+    """Every frame handed on at (t - t0) / speed after the first, never early. The pace is judged on
+    the median lateness, over the whole stream and over its last third (no drift), and on the share
+    of frames later than one frame interval: a VM that loses its CPU for a moment (a stolen slice,
+    the GIL behind a reader thread) makes a few frames late, not the schedule; a wrong pace makes
+    them all late or early, growing with t."""
+    t_s, wall = np.asarray(t_s), np.asarray(wall)
+    late = (wall - wall[0]) - (t_s - t_s[0]) / speed
+    interval = float(np.median(np.diff(t_s))) / speed
+    assert late.min() > -1e-4, late.min()  # never ahead of the schedule
+    assert np.median(late) < 0.002 and np.median(late[-len(late) // 3:]) < 0.002, np.median(late)
+    assert np.mean(late > interval) < 0.1, np.sort(late)[-10:]
+
+
 class _Listener:
     """pymavlink on a UDP port of its own, reading in a thread until stopped."""
 
@@ -175,9 +206,8 @@ class _Listener:
 
 
 def test_pymavlink_sees_a_system_per_aircraft_with_the_logged_positions(ds):
-    lst = _Listener()
-    pacer = replay(ds, [parse_live_spec(f"mavlink:udp:127.0.0.1:{lst.port}")()], speed=10)
-    sim_s, wall_s = pacer.elapsed()
+    lst, stamps = _Listener(), _Stamps()
+    replay(ds, [stamps, parse_live_spec(f"mavlink:udp:127.0.0.1:{lst.port}")()], speed=10)
     lst.stop()
     t_end = float(ds.time[-1])
     lat0, lon0, alt0 = ORIGIN
@@ -208,7 +238,8 @@ def test_pymavlink_sees_a_system_per_aircraft_with_the_logged_positions(ds):
     jd = np.array([round(m.time_boot_ms / 100.0) for m in d12])
     np.testing.assert_allclose([m.value for m in d12], ds.edge_error_rad.values[jd, 0], atol=1e-6)
     assert {m.name for m in lst.of("NAMED_VALUE_FLOAT", 2)} == {"u_r", "dphi_1", "dphi_3"}
-    assert wall_s == pytest.approx(sim_s / 10, rel=0.05)  # paced: 30 s of flight in 3 s
+    _assert_on_schedule(stamps.t_s, stamps.wall, 10)  # paced: 30 s of flight in 3 s
+    assert stamps.t_s[-1] - stamps.t_s[0] == pytest.approx(t_end)
 
 
 def _mavproxy() -> str | None:
@@ -350,11 +381,12 @@ def test_pacer_maps_simulated_to_wall_time_and_reports_once_when_behind():
 
 
 def test_pacer_holds_real_time_on_the_wall_clock():
-    p = Pacer(4.0)
-    t0 = time.perf_counter()
-    for t in np.arange(0.0, 4.001, 0.1):  # 4 s of flight at 4x: 1 s of wall time
+    p, times, wall = Pacer(4.0), np.arange(0.0, 4.001, 0.1), []
+    for t in times:  # 4 s of flight at 4x: 1 s of wall time
         p.wait(t)
-    assert time.perf_counter() - t0 == pytest.approx(1.0, rel=0.02)
+        wall.append(time.perf_counter())
+    _assert_on_schedule(times, wall, 4.0)
+    assert p.elapsed()[0] == pytest.approx(4.0)
 
 
 @pytest.mark.parametrize("speed", [-1.0, float("nan"), float("inf")])
