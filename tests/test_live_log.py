@@ -13,6 +13,7 @@ import pytest
 
 from experiments.analysis.live import Paced
 from experiments.analysis.live.replay import row_variables
+from experiments.analysis.live import worker
 from experiments.analysis.live.worker import HOLD_FRAMES
 from experiments.simulation.config import load_config
 from experiments.simulation.runner import simulate
@@ -70,11 +71,11 @@ def _as_frames(got, batched):
     return out, sizes
 
 
-@pytest.mark.parametrize("batched", [False, True])
-def test_the_child_reads_every_row_where_the_run_wrote_it(tmp_path, batched):
+@pytest.mark.parametrize("batched,speed", [(False, 0), (True, 0), (False, 300)])
+def test_the_child_reads_every_row_where_the_run_wrote_it(tmp_path, batched, speed):
     plain = simulate(_cfg()).dataset
     out = (_Batches if batched else _Frames)(tmp_path / "got.json")
-    paced = Paced([out], speed=0, process=True)
+    paced = Paced([out], speed=speed, process=True)
     live = simulate(_cfg(), observers=[paced]).dataset
     # the run is the same, bit for bit, with its logs in the shared memory
     for name in plain.data_vars:
@@ -127,3 +128,123 @@ def test_the_recorder_keeps_its_logs_as_one_row_table_when_asked():
     for i, _, row in obs.told:
         want = np.concatenate([plain[name].values[i] for name in names] + [plain.edge_error_rad.values[i]])
         np.testing.assert_array_equal(row, want)
+
+
+def _pipe_writes(monkeypatch):
+    """Count the run's writes into the pipe to its output process once it is open (that pipe's end only)."""
+    pipes, writes = [], []
+    real_open, real_write = worker.ChildOutputs.open, os.write
+
+    def open_(self, meta):
+        real_open(self, meta)
+        pipes.append(self._w)
+
+    def write(fd, data):
+        if fd in pipes:
+            writes.append(len(data))
+        return real_write(fd, data)
+
+    monkeypatch.setattr(worker.ChildOutputs, "open", open_)
+    monkeypatch.setattr(os, "write", write)
+    return writes
+
+
+def test_as_fast_as_possible_a_logged_row_is_told_by_the_rings_counter(tmp_path, monkeypatch):
+    """At --speed 0 (where stores reach the other core in order) a logged row costs the run no system
+    call: its slot and times are written, then the ring's counter; the pipe carries the layout and
+    its end only. Every row still arrives, in order, value for value."""
+    plain = simulate(_cfg()).dataset
+    writes = _pipe_writes(monkeypatch)
+    out = _Frames(tmp_path / "got.json")
+    paced = Paced([out], speed=0, process=True)
+    simulate(_cfg(), observers=[paced])
+    got = json.loads((tmp_path / "got.json").read_text())
+    n = plain.sizes["time"]
+    assert len(writes) == (0 if worker._ORDERED_STORES else n)  # after open (the layout): nothing, or a header a row
+    assert paced.stats["frames"] == len(got) == n
+    assert [t for t, _, _ in got] == plain.time.values.tolist()
+    for i, (_, rows, _) in enumerate(got):
+        np.testing.assert_array_equal(np.array(rows["east_m"], dtype=float), plain.east_m.values[i])
+
+
+def test_a_row_handed_on_as_a_dict_after_counted_rows_comes_after_them(tmp_path):
+    """The counter and the pipe never cross: a frame() after rows told by the counter waits until the
+    child has them, then goes by the pipe, and so do the rows logged after it."""
+    n_log, n_ac = 12, 3
+    table = np.full((n_log, 2 * n_ac + 1), np.nan)
+    logs = {"east_m": table[:, :n_ac], "north_m": table[:, n_ac:2 * n_ac]}
+    edge_log = table[:, 2 * n_ac:]
+    out = _Frames(tmp_path / "got.json")
+    child = worker.ChildOutputs([out], speed=0.0)
+    child.attach_log(logs, edge_log, table)
+    child.open({"aircraft_ids": [0, 1, 2], "edges": []})
+    assert child._counted == worker._ORDERED_STORES
+    sent = []
+    for i in range(n_log):
+        table[i] = i + np.arange(2 * n_ac + 1) / 10
+        if i == 5:
+            child.frame(i * 0.1, {"east_m": logs["east_m"][i], "north_m": logs["north_m"][i]}, edge_log[i])
+            assert not child._counted
+        else:
+            child.logged(i, i * 0.1)
+        sent.append(table[i].copy())
+    child.close()
+    got = json.loads((tmp_path / "got.json").read_text())
+    assert [round(t, 9) for t, _, _ in got] == [round(i * 0.1, 9) for i in range(n_log)]
+    for (_, rows, edges), want in zip(got, sent):
+        np.testing.assert_array_equal(np.concatenate([rows["east_m"], rows["north_m"], edges]), want)
+
+
+@pytest.mark.skipif(worker._VM_READV is None, reason="process_vm_readv is Linux's")
+def test_the_output_process_reads_the_runs_own_logs(tmp_path, monkeypatch):
+    """Where it may, the output process reads each row out of the run's own log arrays (the recorder
+    keeps them apart, no row table, and the run copies nothing); every row arrives as logged."""
+    monkeypatch.setattr(worker.ChildOutputs, "direct_refused", False)
+    modes = []
+    real_open = worker.ChildOutputs.open
+
+    def open_(self, meta):
+        real_open(self, meta)
+        modes.append((self._direct, self._log[3] is None))
+
+    monkeypatch.setattr(worker.ChildOutputs, "open", open_)
+    plain = simulate(_cfg()).dataset
+    out = _Frames(tmp_path / "got.json")
+    paced = Paced([out], speed=0, process=True)
+    assert not paced.rows_together
+    simulate(_cfg(), observers=[paced])
+    assert modes == [(True, True)]
+    got = json.loads((tmp_path / "got.json").read_text())
+    assert [t for t, _, _ in got] == plain.time.values.tolist()
+    for i, (_, rows, edges) in enumerate(got):
+        for name in row_variables(plain):
+            np.testing.assert_array_equal(np.array(rows[name], dtype=float), plain[name].values[i])
+        np.testing.assert_array_equal(np.array(edges, dtype=float), plain.edge_error_rad.values[i])
+
+
+@pytest.mark.skipif(worker._VM_READV is None, reason="process_vm_readv is Linux's")
+def test_an_output_process_that_may_not_read_the_run_gets_the_rows_copied(tmp_path, monkeypatch, capfd):
+    """Refused (here: an address it cannot read), the output process says so at open and the rows
+    are copied to it instead; the next run keeps a row table from the start."""
+    monkeypatch.setattr(worker.ChildOutputs, "direct_refused", False)
+    real = worker.ChildOutputs._direct_layout
+
+    def unreadable(self):
+        got = real(self)
+        if got is None:
+            return None
+        cols, edges, n = got
+        return [(name, 8, nb, size) for name, _, nb, size in cols], edges, n  # page 0: never mapped
+
+    monkeypatch.setattr(worker.ChildOutputs, "_direct_layout", unreadable)
+    plain = simulate(_cfg()).dataset
+    for k in range(2):
+        out = _Frames(tmp_path / f"got{k}.json")
+        paced = Paced([out], speed=0, process=True)
+        assert paced.rows_together == (k == 1)
+        simulate(_cfg(), observers=[paced])
+        got = json.loads((tmp_path / f"got{k}.json").read_text())
+        assert [t for t, _, _ in got] == plain.time.values.tolist()
+        for i, (_, rows, _) in enumerate(got):
+            np.testing.assert_array_equal(np.array(rows["north_m"], dtype=float), plain.north_m.values[i])
+    assert capfd.readouterr().err.count("cannot read the run's memory") == 1

@@ -58,7 +58,7 @@ class Paced:
 
     @property
     def rows_together(self) -> bool:
-        return self._spare is not None
+        return self._spare is not None and self._spare.rows_together
 
     def attach_log(self, logs: dict, edge_log, table=None) -> None:
         self._log = (list(logs), logs, edge_log)

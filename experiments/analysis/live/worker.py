@@ -26,10 +26,12 @@ in it is dropped with one line and the run goes on; so does the run if the outpu
 from __future__ import annotations
 
 import atexit
+import ctypes
 import gc
 import mmap
 import os
 import pickle
+import platform
 import select
 import signal
 import socket
@@ -51,6 +53,17 @@ _SLOT_HEAD = struct.Struct("<4d")
 _PIPE_BYTES = 1 << 20  # the most frames the run may be ahead of the child (Linux; the kernel default elsewhere)
 RING_BYTES = 1 << 20  # the shared ring's frames: the most the run may be ahead of the child
 RING_SLOTS = 64  # at most this many frames in the ring
+# the ring's head: the frames the child has taken (int64), the frames the run has put (int64, told this
+# way at --speed 0), then each slot's t_s and handoff wall time (2 float64s a slot); the slots after it
+
+
+def _ring_head(slots: int) -> int:
+    return 16 + 16 * slots
+
+
+# Where stores reach another core in the order they were made (x86's total store order), a frame can
+# be told by the ring's counter alone: its slot and its times are written first, the count last.
+_ORDERED_STORES = platform.machine().lower() in ("x86_64", "amd64", "i386", "i686", "x86")
 _RING_WAIT_S = 0.0002  # how often a run that is a ring ahead of the child looks again
 POLL_S = 0.01  # at --speed 0 the child takes the frames in batches, this often
 FILL_NAP_S = 0.002  # at --speed 0 a batch not yet full waits this long for more, up to POLL_S
@@ -59,6 +72,58 @@ CLOSE_TIMEOUT_S = 30.0  # what close() waits for the child to drain and close be
 EXIT_TIMEOUT_S = 5.0  # a child that has closed and reported is given this long to exit before it is killed
 PRELOAD = ("experiments.analysis.live.tacview", "experiments.analysis.live.mavlink")  # what the server imports once
 SERVER_START_TIMEOUT_S = 60.0  # what a first live run waits for the output server to answer
+
+
+class _IoVec(ctypes.Structure):
+    _fields_ = [("iov_base", ctypes.c_void_p), ("iov_len", ctypes.c_size_t)]
+
+
+def _vm_readv():
+    """libc's process_vm_readv (Linux), or None."""
+    try:
+        f = ctypes.CDLL(None, use_errno=True).process_vm_readv
+    except (OSError, AttributeError):
+        return None
+    f.argtypes = [ctypes.c_int, ctypes.POINTER(_IoVec), ctypes.c_ulong, ctypes.POINTER(_IoVec), ctypes.c_ulong,
+                  ctypes.c_ulong]
+    f.restype = ctypes.c_ssize_t
+    return f
+
+
+_VM_READV = _vm_readv() if sys.platform.startswith("linux") else None
+_PR_SET_PTRACER = 0x59616D61  # Yama's: which process (and its descendants) may read this one's memory
+
+
+def _counts_by_ring(speed: float) -> bool:
+    """Whether the run tells its rows by the ring's counter (no system call a row), else by the pipe."""
+    return speed == 0.0 and _ORDERED_STORES
+
+
+class _RemoteRows:
+    """Rows of the run's own log arrays read straight out of the run's memory (process_vm_readv: one
+    system call a batch, in the output process; the run copies nothing). cols: (name, address, row
+    bytes, row size) of each C-contiguous float64 log, edges: the same for the edge log."""
+
+    def __init__(self, pid: int, cols, edges, hold: int) -> None:
+        self.pid = pid
+        self.bufs = {name: np.empty((hold, size)) for name, _, _, size in cols}
+        self.edges = np.empty((hold, edges[2]))
+        self.parts = [(addr, nb, self.bufs[name]) for name, addr, nb, _ in cols if nb]
+        if edges[1]:
+            self.parts.append((edges[0], edges[1], self.edges))
+        k = len(self.parts)
+        self.local, self.remote, self.k = (_IoVec * k)(), (_IoVec * k)(), k
+        for j, (_, _, buf) in enumerate(self.parts):
+            self.local[j].iov_base = buf.ctypes.data
+
+    def read(self, first: int, n: int) -> bool:
+        """Rows first..first+n-1 into bufs and edges; False if the run's memory could not be read."""
+        total = 0
+        for j, (addr, nb, _) in enumerate(self.parts):
+            self.local[j].iov_len = self.remote[j].iov_len = n * nb
+            self.remote[j].iov_base = addr + first * nb
+            total += n * nb
+        return _VM_READV(self.pid, self.local, self.k, self.remote, self.k, 0) == total
 
 
 def can_fork() -> bool:
@@ -92,6 +157,11 @@ class _Server:
         self.proc = subprocess.Popen([sys.executable, "-c", code], pass_fds=(theirs.fileno(),),
                                      stdin=subprocess.DEVNULL, env=env, cwd=root)
         theirs.close()
+        if _VM_READV is not None:  # where Yama restricts it, the server's children may read this process
+            try:
+                ctypes.CDLL(None).prctl(_PR_SET_PTRACER, ctypes.c_ulong(self.proc.pid), 0, 0, 0)
+            except (OSError, AttributeError):
+                pass
         self.sock = ours
         self.owner = os.getpid()
         atexit.register(self.stop)
@@ -309,12 +379,21 @@ class ChildOutputs:
         self._broken = False
         self._ring = None
         self._put = 0  # frames put in the ring
+        self._counted = False  # frames told by the ring's counter, not by the pipe (set at open)
+        self._max_slots = RING_SLOTS
+        self._direct = False  # the child reads the rows out of the run's logs itself (set at open)
         self._slots = None
         self._log = None  # (names, logs, edge_log, table) once attach_log has them
         self.stats: dict = {}
 
     # ---- parent ---------------------------------------------------------------------------------
-    rows_together = True  # the recorder keeps its logs as one row table: a row goes over in one copy
+    direct_refused = False  # an output process could not read this process's memory: rows are copied over
+
+    @property
+    def rows_together(self) -> bool:
+        """Whether the recorder should keep its logs as one row table (a row then goes over in one
+        copy): where the output process cannot read the run's own log arrays itself."""
+        return _VM_READV is None or ChildOutputs.direct_refused
 
     def attach_log(self, logs: dict, edge_log, table=None) -> None:
         """The recorder's logs (and their row table: row i of every log, then of the edge log, as one
@@ -323,6 +402,21 @@ class ChildOutputs:
 
     def logged(self, i: int, t_s: float) -> None:
         """Row i of the attached logs is whole (its time t_s)."""
+        if self._direct:  # the child reads row i itself: its times, then the count (or a byte in the pipe)
+            times = self._times_mv
+            times[2 * i] = t_s
+            times[2 * i + 1] = time.perf_counter()
+            if self._counted:
+                self._put_mv[0] = i + 1
+                return
+            try:
+                os.write(self._w, b"\1")
+            except BrokenPipeError:
+                self._direct = False
+                self._broken = True
+                print("live: the output process stopped; the run goes on without live output",
+                      file=self._out or sys.stderr, flush=True)
+            return
         names, logs, edge_log, table = self._log
         if table is None or self._broken or self._w is None or self._slots is None:
             self.frame(t_s, {name: logs[name][i] for name in names}, edge_log[i])
@@ -336,6 +430,12 @@ class ChildOutputs:
             slot = put % k
             np.copyto(views[slot], table[i])
             self._put = put + 1
+            if self._counted:  # no system call: the slot's times, then the count (see _ORDERED_STORES)
+                times = self._times_mv
+                times[2 * slot] = t_s
+                times[2 * slot + 1] = time.perf_counter()
+                self._put_mv[0] = put + 1
+                return
             os.write(self._w, _SLOT_HEAD.pack(_SLOT, slot, t_s, time.perf_counter()))  # one atomic pipe write
         except BrokenPipeError:
             self._broken = True
@@ -360,15 +460,21 @@ class ChildOutputs:
         # count the frames the child has taken out of it
         ring_fd = os.memfd_create("dcfsim-live-ring", getattr(os, "MFD_CLOEXEC", 1))
         try:
-            os.ftruncate(ring_fd, RING_BYTES + 8)
-            self._ring = mmap.mmap(ring_fd, RING_BYTES + 8)
+            direct = self._direct_layout()
+            self._max_slots = RING_SLOTS if direct is None else 0
+            head = _ring_head(self._max_slots)
+            size = RING_BYTES + head if direct is None else 16 + 16 * direct[2]  # direct: the count, the rows' times
+            os.ftruncate(ring_fd, size)
+            self._ring = mmap.mmap(ring_fd, size)
             self._taken = np.frombuffer(self._ring, dtype=np.int64, count=1)
             self._taken_mv = memoryview(self._ring)[:8].cast("q")  # the same count, read without NumPy
+            self._put_mv = memoryview(self._ring)[8:16].cast("q")
+            self._times_mv = memoryview(self._ring)[16:].cast("d")
             try:
                 err_fd = sys.stderr.fileno()
             except (AttributeError, ValueError, OSError):
                 err_fd = 2
-            inner = pickle.dumps((self.outputs, meta, self.speed, len(self._ring), os.getpid()),
+            inner = pickle.dumps((self.outputs, meta, self.speed, len(self._ring), os.getpid(), direct),
                                  protocol=pickle.HIGHEST_PROTOCOL)
             payload = pickle.dumps((list(sys.path), inner), protocol=pickle.HIGHEST_PROTOCOL)
             pid = _Server.get().spawn(payload, [r_data, w_back, ring_fd, err_fd])
@@ -395,9 +501,33 @@ class ChildOutputs:
                                + (f": {reply[1]}" if reply is not None else ""))
         for o, attrs in zip(self.outputs, reply[1]):
             _set_attrs(o, attrs)
+        if direct is not None:
+            if reply[2]:
+                self._direct = True
+                self._counted = _counts_by_ring(self.speed)
+                return
+            ChildOutputs.direct_refused = True  # the next runs keep a row table and copy rows over
+            print("live: the output process cannot read the run's memory (process_vm_readv); rows are copied "
+                  "to it instead", file=self._out or sys.stderr, flush=True)
         if self._log is not None and self._log[3] is not None:  # the ring's layout for the log's rows
             names, logs, edge_log, _ = self._log
+            # as fast as possible, a logged row costs no system call: the ring's counter tells it
+            self._counted = self.speed == 0.0 and _ORDERED_STORES
             self._layout({name: logs[name][0] for name in names}, edge_log[0])
+
+    def _direct_layout(self):
+        """(cols, edges, rows) for an output process that reads the run's log arrays itself: each log's
+        (name, address, row bytes, row size), the edge log's (address, row bytes, row size), the
+        number of rows; None where it cannot (no logs, a row table, a log not C-contiguous float64)."""
+        if self._log is None or self._log[3] is not None or _VM_READV is None or ChildOutputs.direct_refused:
+            return None
+        names, logs, edge_log, _ = self._log
+        arrays = [logs[name] for name in names] + [edge_log]
+        if any(a.ndim != 2 or a.dtype != np.float64 or not a.flags.c_contiguous or len(a) != len(edge_log)
+               for a in arrays):
+            return None
+        cols = [(name, a.ctypes.data, a.shape[1] * 8, a.shape[1]) for name, a in zip(names, arrays)]
+        return cols, (edge_log.ctypes.data, edge_log.shape[1] * 8, edge_log.shape[1]), len(edge_log)
 
     def _layout(self, rows: dict, edge_error_rad) -> None:
         names = list(rows)
@@ -417,12 +547,15 @@ class ChildOutputs:
         self._names = set(names)
         # the ring's slots for this layout, once the child has taken every frame of the last one
         self._wait_ring(0)
-        slots = min(RING_SLOTS, RING_BYTES // max(8 * total, 1)) if self._ring is not None else 0
-        self._slots = np.frombuffer(self._ring, dtype=float, count=slots * total, offset=8).reshape(slots, total) \
+        slots = min(self._max_slots, RING_BYTES // max(8 * total, 1)) if self._ring is not None else 0
+        offset = _ring_head(self._max_slots) if self._ring is not None else 0
+        self._slots = np.frombuffer(self._ring, dtype=float, count=slots * total, offset=offset).reshape(slots, total) \
             if slots else None
+        if not slots:
+            self._counted = False
         self._slot_views = list(self._slots) if self._slots is not None else []
         self._head = np.array([_SLOT, 0.0, 0.0, 0.0])
-        lay = pickle.dumps((names, sizes, n_edges, slots), protocol=pickle.HIGHEST_PROTOCOL)
+        lay = pickle.dumps((names, sizes, n_edges, slots, offset, self._counted), protocol=pickle.HIGHEST_PROTOCOL)
         head = np.array([_LAYOUT, len(lay), 0.0, 0.0])
         _write_all(self._w, head.tobytes() + lay)
 
@@ -434,9 +567,14 @@ class ChildOutputs:
                 raise BrokenPipeError
 
     def frame(self, t_s: float, rows: dict, edge_error_rad) -> None:
+        if self._direct:
+            raise RuntimeError("live: rows told by index (logged) and rows handed on (frame) cannot be mixed")
         if self._broken or self._w is None:
             return
         try:
+            if self._counted:  # rows handed on as dicts go by the pipe, once the child has what the counter told
+                self._wait_ring(0)
+                self._counted = False
             if self._names is None or rows.keys() != self._names:
                 self._layout(rows, edge_error_rad)
             if self._slots is not None:
@@ -552,14 +690,14 @@ def _child_main(payload: bytes, fds: list[int]) -> int:
     try:
         path, inner = pickle.loads(payload)  # the run's import path first: the outputs' classes are found on it
         sys.path[:0] = [x for x in path if x not in sys.path]
-        outputs, meta, speed, ring_bytes, parent = pickle.loads(inner)
+        outputs, meta, speed, ring_bytes, parent, direct = pickle.loads(inner)
     except Exception as err:  # noqa: BLE001 - said in the parent, as an open error
         _send_msg(w, ("failed", RuntimeError(f"live: the output process cannot take the outputs: {err}")))
         return 0
     ring = mmap.mmap(ring_fd, ring_bytes)
     os.close(ring_fd)
     try:
-        return _child(outputs, meta, r, w, speed, None, ring, parent)
+        return _child(outputs, meta, r, w, speed, None, ring, parent, direct)
     finally:
         sys.stderr.flush()
 
@@ -574,7 +712,7 @@ def _alive(pid: int) -> bool:
     return True
 
 
-def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) -> int:
+def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int, direct=None) -> int:
     def idle():
         if not _alive(parent):  # the parent is gone (its pipe end was held elsewhere)
             raise SystemExit(0)
@@ -595,7 +733,12 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
             err = RuntimeError(str(err))
         _send_msg(w, ("failed", err))
         return 0
-    _send_msg(w, ("opened", [_public(o) for o in outputs]))
+    remote = None
+    if direct is not None:  # the run's rows read out of its memory, if this process may
+        remote = _RemoteRows(parent, direct[0], direct[1], HOLD_FRAMES)
+        if not remote.read(0, 1):
+            remote = None
+    _send_msg(w, ("opened", [_public(o) for o in outputs], remote is not None))
     live = list(outputs)
     for o in outputs:
         if getattr(o, "defer_open", False):
@@ -613,8 +756,11 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
     head_view = memoryview(head).cast("B")
     peek = np.empty(_HEADER)
     peek_view = memoryview(peek).cast("B")
-    buf = rows = err_view = slots = None  # the ring's or the pipe's frames: a (HOLD_FRAMES, total) batch
+    buf = rows = err_view = slots = times = None  # the ring's or the pipe's frames: a (HOLD_FRAMES, total) batch
     taken = np.frombuffer(ring, dtype=np.int64, count=1) if ring is not None else None
+    put = memoryview(ring)[8:16].cast("q") if ring is not None else None  # the frames told by the counter
+    counted = False  # the run tells its frames by the ring's counter (the layout says)
+    seen = 0  # frames told by the counter and taken
     try:
         origin = M.origin(meta)
     except Exception:  # noqa: BLE001 - then each output converts for itself
@@ -624,14 +770,64 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
     t_batch = np.empty(HOLD_FRAMES)
     h_batch = np.empty(HOLD_FRAMES)
 
-    def empty():
-        """Nothing in the pipe: at speed 0 nap (the run fills the pipe meanwhile, the next batch is
-        larger, and the run is not woken out of its core at every frame), else wait for the next frame."""
-        if speed == 0.0:
-            time.sleep(POLL_S)
-            idle()
-        elif not select.select([r], [], [], 1.0)[0]:
-            idle()
+    def read_header():
+        """The next message's header into head: True; False when none has come (after a nap: at speed
+        0 the run fills the ring meanwhile, the next batch is larger, and the run is not woken out of
+        its core at every frame; a pipe that only says the end, as when the counter tells the frames,
+        ends the nap at once); None at the end of the pipe."""
+        try:
+            k = os.readv(r, [head_view])
+        except BlockingIOError:
+            if speed == 0.0 and not counted:
+                time.sleep(POLL_S)
+                idle()
+            elif not select.select([r], [], [], POLL_S if speed == 0.0 else 1.0)[0]:
+                idle()
+            return False
+        if k == 0:
+            return None
+        if k < head_view.nbytes and _read_exact(r, head_view.nbytes - k, head_view[k:], idle) is None:
+            return None
+        return True
+
+    def take_counted(avail: int, eof: bool) -> int:
+        """The frames the ring's counter tells into the batch (up to HOLD_FRAMES; at speed 0 a batch
+        not yet full naps for more, up to POLL_S, unless the pipe speaks: its end)."""
+        nonlocal seen
+        n = min(avail, HOLD_FRAMES)
+        fill = min(HOLD_FRAMES, max(1, len(slots) // 2))
+        waited = 0.0
+        while n < fill and not eof and waited < POLL_S:
+            if select.select([r], [], [], FILL_NAP_S)[0]:
+                break
+            waited += FILL_NAP_S
+            n = min(put[0] - seen, HOLD_FRAMES)
+        k = len(slots)
+        for j in range(n):
+            s = (seen + j) % k
+            np.copyto(buf[j], slots[s])
+            t_batch[j], h_batch[j] = times[s]
+        taken[0] += n  # the slots are the parent's again
+        seen += n
+        return n
+
+    def sent(n: int) -> None:
+        """A batch of n frames went out: the stream's counts and lateness."""
+        nonlocal reported
+        now = time.perf_counter()
+        if stats["first_sent"] is None:
+            stats["first_sent"], stats["first_t"] = now, float(t_batch[0])
+        stats["last_sent"], stats["last_t"] = now, float(t_batch[n - 1])
+        stats["frames"] += n
+        delays = now - h_batch[:n]
+        k = int(np.argmax(delays))
+        delay, t_s = float(delays[k]), float(t_batch[k])
+        stats["max_delay_s"] = max(stats["max_delay_s"], delay)
+        if speed > 0.0 and not reported and delay > LAG_ABS_S \
+                and delay > LAG_REL * (t_s - stats["first_t"]) / speed:
+            reported = True
+            print(f"live: the outputs cannot keep up with --speed {speed:g}: frames go out {delay:.2f} s after "
+                  f"the run logs them (t = {t_s:.1f} s)", file=out or sys.stderr, flush=True)
 
     def next_header(fill: int = 0) -> bool:
         """The next message's header into peek if one is waiting (completed if it came in part). At
@@ -676,24 +872,56 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
                 live.remove(o)
                 print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr, flush=True)
 
-    have = False  # a header read ahead (in peek) and not yet handled
     geo = False
+    if remote is not None:
+        try:
+            _direct_loop(remote, direct[2], r, ring, speed, idle, t_batch, h_batch, deliver, sent, out)
+        finally:
+            for o in outputs:
+                if hasattr(o, "hold"):
+                    o.hold = False
+                _quiet_close(o)
+        cpu = os.times()
+        stats["cpu_s"] = cpu.user + cpu.system
+        try:
+            _send_msg(w, ("closed", [_public(o) for o in outputs], stats))
+        except OSError:
+            pass
+        return 0
+    have = False  # a header read ahead (in peek) and not yet handled
+    eof = False  # the pipe has ended: what the counter still tells goes out, then the end
     try:
         while True:
+            if counted and slots is not None:
+                avail = put[0] - seen
+                if avail > 0:  # frames told by the counter (written before anything the pipe says after them)
+                    n = take_counted(avail, eof)
+                    deliver(n, {name: buf[:n, a:b] for name, (a, b) in rows.items()}, buf[:n, err_view[0]:err_view[1]])
+                    sent(n)
+                    continue
+            if eof:
+                break
             if have:
                 head[:] = peek
                 have = False
-            elif _read_exact(r, head_view.nbytes, head_view, idle, empty) is None:
-                break
+            else:
+                got = read_header()
+                if got is None:
+                    eof = True  # the counter is read once more: frames told just before the end
+                    continue
+                if not got:
+                    continue
             kind, size = head[0], int(head[1])
             if kind == _LAYOUT:
                 lay = _read_exact(r, size, idle=idle)
                 if lay is None:
                     break
-                names, sizes, n_edges, n_slots = pickle.loads(bytes(lay))
+                names, sizes, n_edges, n_slots, offset, counted = pickle.loads(bytes(lay))
                 total = sum(sizes) + n_edges
                 buf = np.empty((HOLD_FRAMES, total))
-                slots = np.frombuffer(ring, dtype=float, count=n_slots * total, offset=8).reshape(n_slots, total) \
+                slots = np.frombuffer(ring, dtype=float, count=n_slots * total, offset=offset).reshape(n_slots, total) \
+                    if n_slots else None
+                times = np.frombuffer(ring, dtype=float, count=2 * n_slots, offset=16).reshape(n_slots, 2) \
                     if n_slots else None
                 rows, j = {}, 0
                 for k, s in zip(names, sizes):
@@ -726,20 +954,7 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
             else:
                 break
             deliver(n, batch_rows, edges)
-            now = time.perf_counter()
-            if stats["first_sent"] is None:
-                stats["first_sent"], stats["first_t"] = now, float(t_batch[0])
-            stats["last_sent"], stats["last_t"] = now, float(t_batch[n - 1])
-            stats["frames"] += n
-            delays = now - h_batch[:n]
-            k = int(np.argmax(delays))
-            delay, t_s = float(delays[k]), float(t_batch[k])
-            stats["max_delay_s"] = max(stats["max_delay_s"], delay)
-            if speed > 0.0 and not reported and delay > LAG_ABS_S \
-                    and delay > LAG_REL * (t_s - stats["first_t"]) / speed:
-                reported = True
-                print(f"live: the outputs cannot keep up with --speed {speed:g}: frames go out {delay:.2f} s after "
-                      f"the run logs them (t = {t_s:.1f} s)", file=out or sys.stderr, flush=True)
+            sent(n)
     finally:
         for o in outputs:
             if hasattr(o, "hold"):
@@ -752,6 +967,54 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int) 
     except OSError:
         pass
     return 0
+
+
+def _direct_loop(remote: _RemoteRows, n_log: int, r: int, ring, speed: float, idle, t_batch, h_batch, deliver,
+                 sent, out) -> None:
+    """The output process's loop when it reads the run's rows itself: the rows told (by the ring's
+    counter, or a byte each in the pipe) are read in batches of up to HOLD_FRAMES, each batch with one
+    system call; at speed 0 a batch not yet full naps for more, up to POLL_S, unless the pipe ends."""
+    put = memoryview(ring)[8:16].cast("q")
+    times = np.frombuffer(ring, dtype=float, count=2 * n_log, offset=16).reshape(n_log, 2)
+    by_ring = _counts_by_ring(speed)
+    told = seen = 0
+    eof = False
+    while True:
+        if by_ring:
+            told = put[0]
+        n = min(told - seen, HOLD_FRAMES)
+        if n > 0:
+            waited = 0.0
+            while by_ring and n < HOLD_FRAMES and not eof and waited < POLL_S:
+                if select.select([r], [], [], FILL_NAP_S)[0]:
+                    break  # the pipe's end: what is told goes out now
+                waited += FILL_NAP_S
+                n = min(put[0] - seen, HOLD_FRAMES)
+            if not remote.read(seen, n):
+                print("live: the output process could not read the run's rows; live output stops",
+                      file=out or sys.stderr, flush=True)
+                return
+            t_batch[:n] = times[seen:seen + n, 0]
+            h_batch[:n] = times[seen:seen + n, 1]
+            deliver(n, {name: b[:n] for name, b in remote.bufs.items()}, remote.edges[:n])
+            sent(n)
+            seen += n
+            continue
+        if eof:
+            return
+        if speed == 0.0 and not by_ring:
+            time.sleep(POLL_S)  # a byte a row comes: take them in batches, not woken at every one
+        if not select.select([r], [], [], POLL_S if speed == 0.0 else 1.0)[0]:
+            idle()
+            continue
+        try:
+            data = os.read(r, 1 << 16)
+        except BlockingIOError:
+            continue
+        if not data:
+            eof = True  # the counter is read once more: rows told just before the end
+        else:
+            told += len(data)
 
 
 def _quiet_close(o) -> None:
