@@ -6,6 +6,7 @@ live."""
 
 import json
 import os
+import socket
 import time
 
 import numpy as np
@@ -201,13 +202,13 @@ def test_the_output_process_reads_the_runs_own_logs(tmp_path, monkeypatch):
     keeps them apart, no row table, and the run copies nothing); every row arrives as logged."""
     monkeypatch.setattr(worker.ChildOutputs, "direct_refused", False)
     modes = []
-    real_open = worker.ChildOutputs.open
+    real_close = worker.ChildOutputs.close
 
-    def open_(self, meta):
-        real_open(self, meta)
+    def close_(self):
+        real_close(self)
         modes.append((self._direct, self._log[3] is None))
 
-    monkeypatch.setattr(worker.ChildOutputs, "open", open_)
+    monkeypatch.setattr(worker.ChildOutputs, "close", close_)
     plain = simulate(_cfg()).dataset
     out = _Frames(tmp_path / "got.json")
     paced = Paced([out], speed=0, process=True)
@@ -248,3 +249,40 @@ def test_an_output_process_that_may_not_read_the_run_gets_the_rows_copied(tmp_pa
         for i, (_, rows, _) in enumerate(got):
             np.testing.assert_array_equal(np.array(rows["north_m"], dtype=float), plain.north_m.values[i])
     assert capfd.readouterr().err.count("cannot read the run's memory") == 1
+
+
+@pytest.mark.skipif(worker._VM_READV is None, reason="process_vm_readv is Linux's")
+def test_an_open_error_in_the_output_process_stops_the_run_soon_after_it_started():
+    """Where the output process reads the run's rows itself, the run does not wait for its answer to
+    open: the rows go on being logged, and an error in it (here: a port someone else listens on)
+    is raised out of simulate at a row soon after, or at the end; the output process is gone."""
+    from experiments.analysis.live.tacview import TacviewOutput
+
+    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    s.bind(("127.0.0.1", 0))
+    s.listen(1)
+    pids = []
+    real_kill = worker.ChildOutputs._kill
+
+    def spy(self):
+        pids.append(self.pid)
+        real_kill(self)
+
+    try:
+        worker.ChildOutputs._kill = spy
+        paced = Paced([TacviewOutput(port=s.getsockname()[1])], speed=0, process=True)
+        with pytest.raises(ValueError, match="cannot listen"):
+            simulate(_cfg(), observers=[paced])
+    finally:
+        worker.ChildOutputs._kill = real_kill
+        s.close()
+    pid = next(p for p in pids if p)
+    end = time.monotonic() + 10
+    while time.monotonic() < end:
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            break
+        time.sleep(0.01)
+    else:
+        raise AssertionError(f"output process {pid} still there")

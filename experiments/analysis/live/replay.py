@@ -68,7 +68,7 @@ class Paced:
     def open(self, meta: dict) -> None:
         if self._spare is not None:
             child, self._spare = self._spare, None
-            child.open(meta)  # an output's open error is raised here, as in-process
+            child.open(meta)  # an output's open error is raised here, or at a row soon after (worker.ChildOutputs)
             self._child = child
             return
         for out in self.outputs:

@@ -382,6 +382,8 @@ class ChildOutputs:
         self._counted = False  # frames told by the ring's counter, not by the pipe (set at open)
         self._max_slots = RING_SLOTS
         self._direct = False  # the child reads the rows out of the run's logs itself (set at open)
+        self._pending = None  # the direct layout offered at open, until the child's answer is read
+        self._told = 0  # rows logged before that answer
         self._slots = None
         self._log = None  # (names, logs, edge_log, table) once attach_log has them
         self.stats: dict = {}
@@ -402,6 +404,13 @@ class ChildOutputs:
 
     def logged(self, i: int, t_s: float) -> None:
         """Row i of the attached logs is whole (its time t_s)."""
+        if self._pending is not None:  # no answer to open yet: the row's times now, told once it has come
+            times = self._times_mv
+            times[2 * i] = t_s
+            times[2 * i + 1] = time.perf_counter()
+            self._told = i + 1
+            self._await_open(block=False)
+            return
         if self._direct:  # the child reads row i itself: its times, then the count (or a byte in the pipe)
             times = self._times_mv
             times[2 * i] = t_s
@@ -488,11 +497,40 @@ class ChildOutputs:
         os.close(w_back)
         self.pid, self._w, self._r = pid, w_data, r_back
         atexit.register(self._kill)
+        if direct is not None:  # the rows are in the run's logs: the run goes on, the answer is read when it comes
+            self._pending = direct
+            return
+        self._opened(self._answer(), None)
+
+    def _answer(self):
+        """The output process's answer to open (waited for)."""
         try:
-            reply = _recv_msg(r_back)
+            return _recv_msg(self._r)
         except BaseException:
             self._kill()
             raise
+
+    def _await_open(self, block: bool) -> None:
+        """Rows logged before the output process answered open: once it has (or at once, block), its
+        answer is taken (an open error raised here) and the rows so far are told (or copied over)."""
+        if not block and not select.select([self._r], [], [], 0)[0]:
+            return
+        direct, self._pending = self._pending, None
+        self._opened(self._answer(), direct)
+        n = self._told
+        if self._direct:
+            if self._counted:
+                self._put_mv[0] = n
+            elif n:
+                _write_all(self._w, b"\1" * n)
+            return
+        names, logs, edge_log, _ = self._log  # refused: the rows so far go over as dicts
+        for i in range(n):
+            self.frame(float(self._times_mv[2 * i]), {name: logs[name][i] for name in names}, edge_log[i])
+
+    def _opened(self, reply, direct) -> None:
+        """The output process's answer to open: its outputs' public counters, and whether it reads the
+        run's rows itself (direct: the layout it was offered)."""
         if reply is None or reply[0] != "opened":
             self._kill()
             if reply is not None and isinstance(reply[1], BaseException):
@@ -618,6 +656,8 @@ class ChildOutputs:
     def close(self) -> None:
         if self.pid is None:
             return
+        if self._pending is not None:
+            self._await_open(block=True)  # an open error is raised here if no row came before the end
         try:
             if self._w is not None:
                 os.close(self._w)
@@ -874,6 +914,8 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int, 
 
     geo = False
     if remote is not None:
+        # the outputs' common geodetic conversion, once a batch for all of them (meta.geodetic)
+        geo = origin is not None and all(k in remote.bufs for k in ("east_m", "north_m", "up_m"))
         try:
             _direct_loop(remote, direct[2], r, ring, speed, idle, t_batch, h_batch, deliver, sent, out)
         finally:
