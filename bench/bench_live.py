@@ -2,8 +2,10 @@
 
 1. Cost at --speed 0: the wall time of the whole `simulate` with the live outputs (Tacview with one
    client connected and reading, MAVLink at 10 Hz to a listener) over the same run without them, in
-   paired repeats taken in one run (the order within a pair alternates); median and range of the
-   ratio. Two runs: a 100-aircraft kinematic fleet (the chain of bench_kinematic.py) and imav2017's
+   paired repeats taken in one run (the order within a pair alternates); median, a 95 % bootstrap
+   interval of the median, and range of the ratio. Beside each pair a third run without live gives
+   the control: the same ratio for two runs without live, i.e. what this machine's noise alone
+   does to the figure. Two runs: a 100-aircraft kinematic fleet (the chain of bench_kinematic.py) and imav2017's
    three wings in 6-DOF (model=jsbsim, its own 150 s: the outputs' opening and closing, about 40 ms
    together, are 8 % of a 30 s run and 2 % of this one). The client and the listener are processes of
    their own that read everything sent and throw it away (a viewer's own drawing is not the simulator's cost), in
@@ -202,6 +204,16 @@ class _Timed(Paced):
             self.spent["close"] += time.perf_counter() - t0
 
 
+def _median_interval(values, resamples: int = 4000, seed: int = 0) -> tuple[float, float]:
+    """A 95 % bootstrap interval of the median (percentile method, a fixed seed)."""
+    import numpy as np
+
+    v = np.asarray(values, dtype=float)
+    picks = np.random.default_rng(seed).integers(0, len(v), size=(resamples, len(v)))
+    med = np.median(v[picks], axis=1)
+    return float(np.percentile(med, 2.5)), float(np.percentile(med, 97.5))
+
+
 def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None) -> None:
     config_yaml = config_to_yaml(cfg)  # as `dcfsim run` hands it to simulate
     t0 = time.perf_counter()
@@ -224,8 +236,12 @@ def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None
         return cpus[live]
 
     load0 = os.getloadavg()[0]
+    control = []  # a second run without live beside each pair: what two runs without live differ by here
     for k in range(repeats):
         pair = {}
+        t0 = time.perf_counter()
+        simulate(cfg, config_yaml=config_yaml)
+        control.append(time.perf_counter() - t0)
         for live in ((False, True) if k % 2 == 0 else (True, False)):
             obs = [_Timed(watchers.outputs(), speed=0, process=process)] if live else []
             f0 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
@@ -252,9 +268,14 @@ def cost(label: str, cfg, watchers: Watchers, repeats: int, process: bool | None
     frames = res.dataset.sizes["time"]
     print(f"{label}: {frames} logged frames; simulate {statistics.median(plain_s):.3f} s without live, "
           f"{statistics.median(live_s):.3f} s with (medians of {repeats} pairs)")
-    print(f"  ratio with / without, whole simulate: median {statistics.median(ratios):.3f} "
-          f"(range {min(ratios):.3f} - {max(ratios):.3f}); loop only: median {statistics.median(loop_ratios):.3f} "
-          f"(range {min(loop_ratios):.3f} - {max(loop_ratios):.3f})")
+    lo, hi = _median_interval(ratios)
+    c_ratios = [c / p for c, p in zip(control, plain_s)]
+    c_lo, c_hi = _median_interval(c_ratios)
+    print(f"  ratio with / without, whole simulate: median {statistics.median(ratios):.3f} (95 % interval of the "
+          f"median {lo:.3f} - {hi:.3f}; pairs {min(ratios):.3f} - {max(ratios):.3f}); loop only: median "
+          f"{statistics.median(loop_ratios):.3f}")
+    print(f"  control, a second run without live / without: median {statistics.median(c_ratios):.3f} "
+          f"(95 % interval {c_lo:.3f} - {c_hi:.3f}; pairs {min(c_ratios):.3f} - {max(c_ratios):.3f}): the machine's noise")
     print(f"  CPU of the simulating process, with / without: median {statistics.median(cpu_ratios):.3f} "
           f"(range {min(cpu_ratios):.3f} - {max(cpu_ratios):.3f}); the output process: "
           f"{statistics.median(child_cpu) / frames * 1e3:.3f} ms CPU per frame (median)")

@@ -40,9 +40,10 @@ class Paced:
     clock (``Pacer``): what ``dcfsim run --live`` hands the run. Closing closes them all.
 
     process: run the outputs in an output process (``worker.ChildOutputs``; the default where the
-    system can and the outputs can be pickled to it, see _portable), so that the run only copies
-    each row over (the recorder keeps its logs as one row table: rows_together) and the formatting
-    and sending overlap the simulation; False runs them in this process. After close(), ``stats``
+    system can and the outputs can be pickled to it, see _portable), so that the run only tells each
+    row (the output process reads it out of the run's logs; where it may not, the recorder keeps its
+    logs as one row table, rows_together, and each row is copied over) and the formatting and
+    sending overlap the simulation; False runs them in this process. After close(), ``stats``
     says how late the output process sent frames
     (empty in-process)."""
 

@@ -1,21 +1,32 @@
-"""Live outputs in an output process: the run only copies each row into shared memory; formatting and
+"""Live outputs in an output process: the run copies nothing, or one block a row; formatting and
 sending overlap the simulation on another core.
 
 Owns the output server, the output process's life and the two pipes between the processes. When
 the outputs open, the run's process asks the output server (_Server: started once a process) for
-an output process, handing it the outputs pickled, the pipes, the ring (a memfd) and its stderr;
-the output process opens the outputs and says whether that worked (an open error is raised again
-in the run's process). Each logged row is copied whole from the recorder's row table (logged())
-into the next slot of the ring, and a 4-float message goes into the pipe: kind, slot, t_s, the wall
-time of the handoff (a layout message with the variable names and the ring's slots first, and
-again if they change). Rows handed on as dicts (frame(), as a replay does) are concatenated into
-the slot instead. The output process copies the slots out and counts them as free (a counter in
-the ring's first bytes, which the run waits on when the ring is full), takes the frames waiting
-together (up to HOLD_FRAMES; at --speed 0 it naps for a batch to fill), hands them to each output
-at once (its frames(), else frame() by frame) and flushes; when the pipe closes (the run's close(),
-or its death) it closes the outputs and reports back their counters and how late frames went out.
-A frame larger than the ring goes through the pipe itself (kind, payload size, t_s, handoff, then
-the values).
+an output process, handing it the outputs pickled, the pipes, a memfd of shared memory and its
+stderr; the output process opens the outputs and says whether that worked (an open error is
+raised again in the run's process).
+
+Where the recorder's logs are attached (logged(i, t_s)), the output process reads the rows out of
+the run's own log arrays itself (_RemoteRows: process_vm_readv, one system call a batch). The run
+writes row i's times into the shared memory and tells the row: at --speed 0 where stores reach the
+other core in order (_ORDERED_STORES) by a counter there, no system call; else by a byte in the pipe.
+It does not wait for the answer to open: the rows logged meanwhile are told once it comes (read at
+a row, or at close), and an open error is raised there.
+
+Where that read is refused (the answer says so), or for rows handed on as dicts (frame(), as a
+replay does), rows are copied: each logged row whole from the recorder's row table (its logs as
+one table, rows_together) into the next slot of the ring, told by the counter or by a 4-float
+message in the pipe (kind, slot, t_s, the wall time of the handoff; a layout message with the
+variable names and the ring's slots first, and again if they change); a dict's rows concatenated
+into the slot. The output process copies the slots out and counts them as free (a counter in the
+ring's first bytes, which the run waits on when the ring is full). A frame larger than the ring
+goes through the pipe itself (kind, payload size, t_s, handoff, then the values).
+
+Either way the output process takes the frames waiting together (up to HOLD_FRAMES; at --speed 0 it
+naps for a batch to fill), hands them to each output at once (its frames(), else frame() by frame)
+and flushes; when the pipe closes (the run's close(), or its death) it closes the outputs and
+reports back their counters and how late frames went out.
 
 The output process never outlives the run's: it exits on the pipe's end of file, it checks that
 the run's process is still there while idle, it ignores Ctrl-C (the run decides: close() drains, a
