@@ -365,6 +365,9 @@ def test_pacer_maps_simulated_to_wall_time_and_reports_once_when_behind():
     for t in np.arange(0.0, 10.01, 0.1):
         p.wait(t)
     assert fc.now - 100.0 == pytest.approx(5.0)  # 10 s at twice real time
+    fc.now += 0.7  # what the run does after a frame is not the stream's time
+    assert p.elapsed() == pytest.approx((10.0, 5.0))
+    fc.now -= 0.7
     fc.now += 3.0  # the producer stalls: 3 s behind
     p.wait(10.1)
     p.wait(10.2)

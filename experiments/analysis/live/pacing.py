@@ -41,6 +41,7 @@ class Pacer:
         self._t0: float | None = None
         self._last_t = 0.0
         self._wall0 = 0.0
+        self._last_wall = 0.0  # when the last wait returned
         self.reported = False
         self.max_lag_s = 0.0  # the largest lateness seen at a wait() (wall seconds)
         self.frames = 0
@@ -60,12 +61,15 @@ class Pacer:
         now = self._clock()
         if self._t0 is None:
             self._t0, self._wall0 = float(t_s), now
+            self._last_wall = now
             return 0.0
         target = self._wall0 + (t_s - self._t0) / self.speed
         ahead = target - now
         if ahead > 0.0:
             self._sleep(ahead)
+            self._last_wall = self._clock()
             return 0.0
+        self._last_wall = now
         late = -ahead
         self.max_lag_s = max(self.max_lag_s, late)
         if not self.reported and late > LAG_ABS_S and late > LAG_REL * (target - self._wall0):
@@ -75,7 +79,8 @@ class Pacer:
         return late
 
     def elapsed(self) -> tuple[float, float]:
-        """(simulated seconds since the first wait, wall seconds since it)."""
+        """(simulated seconds from the first wait to the last, wall seconds between them: when the
+        last frame was handed on, not what the run did after it)."""
         if self._t0 is None:
             return 0.0, 0.0
-        return self._last_t - self._t0, self._clock() - self._wall0
+        return self._last_t - self._t0, self._last_wall - self._wall0

@@ -11,8 +11,8 @@ Where the recorder's logs are attached (logged(i, t_s)), the output process read
 the run's own log arrays itself (_RemoteRows: process_vm_readv, one system call a batch). The run
 writes row i's times into the shared memory and tells the row: at --speed 0 where stores reach the
 other core in order (_ORDERED_STORES) by a counter there, no system call; else by a byte in the pipe.
-It does not wait for the answer to open: the rows logged meanwhile are told once it comes (read at
-a row, or at close), and an open error is raised there.
+At --speed 0 it does not wait for the answer to open: the rows logged meanwhile are told once it
+comes (read at a row, or at close), and an open error is raised there.
 
 Where that read is refused (the answer says so), or for rows handed on as dicts (frame(), as a
 replay does), rows are copied: each logged row whole from the recorder's row table (its logs as
@@ -508,10 +508,12 @@ class ChildOutputs:
         os.close(w_back)
         self.pid, self._w, self._r = pid, w_data, r_back
         atexit.register(self._kill)
-        if direct is not None:  # the rows are in the run's logs: the run goes on, the answer is read when it comes
+        if direct is not None and self.speed == 0.0:
+            # the rows are in the run's logs: the run goes on, the answer is read at a row when it has
+            # come (a paced run waits for it: its rows come too far apart to read it soon enough)
             self._pending = direct
             return
-        self._opened(self._answer(), None)
+        self._opened(self._answer(), direct)
 
     def _answer(self):
         """The output process's answer to open (waited for)."""
