@@ -20,6 +20,7 @@ from experiments.simulation.config import load_config
 from experiments.simulation.runner import simulate
 
 from .conftest import CONFIGS
+from .test_live import _gone
 
 pytestmark = pytest.mark.skipif(not hasattr(os, "fork"), reason="the output process needs fork")
 
@@ -277,12 +278,4 @@ def test_an_open_error_in_the_output_process_stops_the_run_soon_after_it_started
         worker.ChildOutputs._kill = real_kill
         s.close()
     pid = next(p for p in pids if p)
-    end = time.monotonic() + 10
-    while time.monotonic() < end:
-        try:
-            os.kill(pid, 0)
-        except ProcessLookupError:
-            break
-        time.sleep(0.01)
-    else:
-        raise AssertionError(f"output process {pid} still there")
+    assert _gone(pid), f"output process {pid} still there"

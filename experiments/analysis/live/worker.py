@@ -926,27 +926,14 @@ def _child(outputs, meta, r: int, w: int, speed: float, out, ring, parent: int, 
                 print(f"live: {type(o).__name__} stopped: {e}; the run goes on", file=out or sys.stderr, flush=True)
 
     geo = False
-    if remote is not None:
-        # the outputs' common geodetic conversion, once a batch for all of them (meta.geodetic)
-        geo = origin is not None and all(k in remote.bufs for k in ("east_m", "north_m", "up_m"))
-        try:
-            _direct_loop(remote, direct[2], r, ring, speed, idle, t_batch, h_batch, deliver, sent, out)
-        finally:
-            for o in outputs:
-                if hasattr(o, "hold"):
-                    o.hold = False
-                _quiet_close(o)
-        cpu = os.times()
-        stats["cpu_s"] = cpu.user + cpu.system
-        try:
-            _send_msg(w, ("closed", [_public(o) for o in outputs], stats))
-        except OSError:
-            pass
-        return 0
     have = False  # a header read ahead (in peek) and not yet handled
     eof = False  # the pipe has ended: what the counter still tells goes out, then the end
     try:
-        while True:
+        if remote is not None:  # the rows read out of the run's logs
+            # the outputs' common geodetic conversion, once a batch for all of them (meta.geodetic)
+            geo = origin is not None and all(k in remote.bufs for k in ("east_m", "north_m", "up_m"))
+            _direct_loop(remote, direct[2], r, ring, speed, idle, t_batch, h_batch, deliver, sent, out)
+        while remote is None:  # the rows copied over: the ring's slots and the pipe's messages
             if counted and slots is not None:
                 avail = put[0] - seen
                 if avail > 0:  # frames told by the counter (written before anything the pipe says after them)
