@@ -26,14 +26,15 @@
 
     python bench/bench_live.py [--quick] [--repeats 5] [--no-pace] [--in-process] [--only CASE]
 
-Measured (2026-12-17, session 5: the output server, the row table, batches of 16 with the fill nap,
-`frames()` in both outputs; load average 0.6-1.5 on 2 cores, this VM's host noisy): 100 aircraft
-(`--no-pace --only kinematic`) medians 1.097, 1.113, 1.063, 1.123 and 1.204 (21 pairs each for the last
-two), 1.086, 1.110; the run's own process 4.2-6.0 % of the run (open 7-10 ms, 12-15 us a frame, close
-10-14 ms); the output process 0.25-0.29 ms CPU a frame; the client and listener 0.05-0.06 s CPU a run.
-The whole command (`--only command --repeats 7`): 1.083 (0.78-1.11). imav2017 6-DOF (`--only sixdof
---repeats 5`): 1.063 (0.86-1.23), 0.950 (0.85-1.83). Pacing: -0.000 % of frames sent over 150 s,
-+0.185 % on the run's side. docs/performance.md has the account.
+Measured (2026-12-17, session 6: the output process reads the rows out of the run's logs, rows told by a
+counter at --speed 0, the answer to open not waited for; load average 0.9-1.3 on 2 cores, this VM's host
+noisy: single pairs range 0.6-1.8): 100 aircraft (`--no-pace --only kinematic --repeats 21`) medians 1.059
+(95 % interval 1.027-1.078; control 0.995), 1.079 (1.019-1.178; control 0.993), 1.019 (15 pairs); the run's
+own process 1.6-1.8 % of the run (open 1.9-3.7 ms, 6 us a frame, close 8.3-10.4 ms), 7 page faults a live
+run; the output process 0.32-0.33 ms CPU a frame; the client and listener 0.06-0.07 s CPU a run. The whole
+command (`--only command --repeats 7`): 1.077 (0.89-1.29). imav2017 6-DOF (`--only sixdof --repeats 9`):
+1.045 (0.959-1.290; control 1.012). Pacing: -0.000 % of frames sent over 150 s (largest handoff-to-sent
+delay 8 ms), +0.000 % on the run's side. docs/performance.md has the account.
 """
 
 from __future__ import annotations
