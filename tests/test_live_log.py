@@ -279,3 +279,29 @@ def test_an_open_error_in_the_output_process_stops_the_run_soon_after_it_started
         s.close()
     pid = next(p for p in pids if p)
     assert _gone(pid), f"output process {pid} still there"
+
+
+class _DiesAtTheFifthBatch(_Frames):
+    """An output whose process ends outright at its fifth batch (os._exit: no close, no report)."""
+
+    def frame(self, t_s, rows, edge_error_rad):
+        self.frames([t_s], rows, [edge_error_rad])
+
+    def frames(self, t_s, rows, edge_error_rad):
+        self.got.append(1)
+        if len(self.got) == 5:
+            os._exit(3)
+
+
+@pytest.mark.skipif(worker._VM_READV is None, reason="process_vm_readv is Linux's")
+def test_a_run_whose_output_process_dies_goes_on_and_says_so_once(tmp_path, capfd):
+    """The run tells its rows without a system call, so it learns that the output process died only
+    at close: it ends as it would without live (every variable equal), and one line says so."""
+    plain = simulate(_cfg()).dataset
+    paced = Paced([_DiesAtTheFifthBatch(tmp_path / "never.json")], speed=0, process=True)
+    live = simulate(_cfg(), observers=[paced]).dataset
+    for name in plain.data_vars:
+        np.testing.assert_array_equal(live[name].values, plain[name].values)
+    err = capfd.readouterr().err
+    assert err.count("live: the output process stopped during the run") == 1, err
+    assert "did not close" not in err

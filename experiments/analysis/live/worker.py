@@ -64,14 +64,6 @@ _SLOT_HEAD = struct.Struct("<4d")
 _PIPE_BYTES = 1 << 20  # the most frames the run may be ahead of the child (Linux; the kernel default elsewhere)
 RING_BYTES = 1 << 20  # the shared ring's frames: the most the run may be ahead of the child
 RING_SLOTS = 64  # at most this many frames in the ring
-# the ring's head: the frames the child has taken (int64), the frames the run has put (int64, told this
-# way at --speed 0), then each slot's t_s and handoff wall time (2 float64s a slot); the slots after it
-
-
-def _ring_head(slots: int) -> int:
-    return 16 + 16 * slots
-
-
 # Where stores reach another core in the order they were made (x86's total store order), a frame can
 # be told by the ring's counter alone: its slot and its times are written first, the count last.
 _ORDERED_STORES = platform.machine().lower() in ("x86_64", "amd64", "i386", "i686", "x86")
@@ -83,6 +75,13 @@ CLOSE_TIMEOUT_S = 30.0  # what close() waits for the child to drain and close be
 EXIT_TIMEOUT_S = 5.0  # a child that has closed and reported is given this long to exit before it is killed
 PRELOAD = ("experiments.analysis.live.tacview", "experiments.analysis.live.mavlink")  # what the server imports once
 SERVER_START_TIMEOUT_S = 60.0  # what a first live run waits for the output server to answer
+
+
+def _ring_head(slots: int) -> int:
+    """The ring's head in bytes: the frames the child has taken (int64), the frames the run has put
+    (int64, told this way at --speed 0), then each slot's t_s and handoff wall time (2 float64s a
+    slot); the slots after it."""
+    return 16 + 16 * slots
 
 
 class _IoVec(ctypes.Structure):
@@ -675,8 +674,13 @@ class ChildOutputs:
             if self._w is not None:
                 os.close(self._w)
                 self._w = None
+            t0 = time.monotonic()
             reply = _recv_msg(self._r, CLOSE_TIMEOUT_S)
-            if reply is None:
+            if reply is None and time.monotonic() - t0 < CLOSE_TIMEOUT_S:  # its end of the pipe closed: gone
+                if not self._broken:  # (a run that tells rows without a system call learns it only now)
+                    print("live: the output process stopped during the run; the run went on without live output",
+                          file=self._out or sys.stderr, flush=True)
+            elif reply is None:
                 print(f"live: the output process did not close within {CLOSE_TIMEOUT_S:g} s; stopped",
                       file=self._out or sys.stderr, flush=True)
             elif reply[0] == "closed":
