@@ -29,9 +29,10 @@
 Measured (2026-12-17, session 6: the output process reads the rows out of the run's logs, rows told by a
 counter at --speed 0, the answer to open not waited for; load average 0.9-1.3 on 2 cores, this VM's host
 noisy: single pairs range 0.6-1.8): 100 aircraft (`--no-pace --only kinematic --repeats 21`) medians 1.059
-(95 % interval 1.027-1.078; control 0.995), 1.079 (1.019-1.178; control 0.993), 1.019 (15 pairs); the run's
-own process 1.6-1.8 % of the run (open 1.9-3.7 ms, 6 us a frame, close 8.3-10.4 ms), 7 page faults a live
-run; the output process 0.32-0.33 ms CPU a frame; the client and listener 0.06-0.07 s CPU a run. The whole
+(95 % interval 1.027-1.078; control 0.995), 1.079 (1.019-1.178; control 0.993), 1.019 (15 pairs), and in two
+fast windows (0.75 s a run) 1.098 (1.075-1.151; control 1.002), 1.071 (1.042-1.119; control 1.012); the run's
+own process 1.6-2.7 % of the run (open 1.5-3.7 ms, 4-6 us a frame, close 8.3-12.6 ms), 7 page faults a live
+run; the output process 0.29-0.33 ms CPU a frame; the client and listener 0.06-0.07 s CPU a run. The whole
 command (`--only command --repeats 7`): 1.077 (0.89-1.29). imav2017 6-DOF (`--only sixdof --repeats 9`):
 1.045 (0.959-1.290; control 1.012). Pacing: -0.000 % of frames sent over 150 s (largest handoff-to-sent
 delay 8 ms), +0.000 % on the run's side. docs/performance.md has the account.
