@@ -132,6 +132,31 @@ def test_the_recorder_keeps_its_logs_as_one_row_table_when_asked():
         np.testing.assert_array_equal(row, want)
 
 
+@pytest.fixture(scope="module")
+def direct_here():
+    """Whether an output process may read this process's memory here (a kernel or a seccomp profile
+    may refuse process_vm_readv): a tiny live log, opened and closed. Where it may not, the tests of
+    the direct reads skip; the copied rows have their own test, which forces the refusal anywhere."""
+    if worker._VM_READV is None:
+        return False
+    refused = worker.ChildOutputs.direct_refused
+    logs, edge_log = {"east_m": np.zeros((2, 1))}, np.zeros((2, 0))
+    child = worker.ChildOutputs([_Frames(os.devnull)], speed=1.0)
+    child.attach_log(logs, edge_log, None)
+    try:
+        child.open({"aircraft_ids": [0], "edges": []})
+        child.logged(0, 0.0)
+        return child._direct
+    finally:
+        child.close()
+        worker.ChildOutputs.direct_refused = refused
+
+
+def _needs_direct(direct_here):
+    if not direct_here:
+        pytest.skip("an output process may not read this process's memory here (process_vm_readv refused)")
+
+
 def _pipe_writes(monkeypatch):
     """Count the run's writes into the pipe to its output process once it is open (that pipe's end only)."""
     pipes, writes = [], []
@@ -151,10 +176,11 @@ def _pipe_writes(monkeypatch):
     return writes
 
 
-def test_as_fast_as_possible_a_logged_row_is_told_by_the_rings_counter(tmp_path, monkeypatch):
+def test_as_fast_as_possible_a_logged_row_is_told_by_the_rings_counter(tmp_path, monkeypatch, direct_here):
     """At --speed 0 (where stores reach the other core in order) a logged row costs the run no system
     call: its slot and times are written, then the ring's counter; the pipe carries the layout and
     its end only. Every row still arrives, in order, value for value."""
+    _needs_direct(direct_here)
     plain = simulate(_cfg()).dataset
     writes = _pipe_writes(monkeypatch)
     out = _Frames(tmp_path / "got.json")
@@ -198,9 +224,10 @@ def test_a_row_handed_on_as_a_dict_after_counted_rows_comes_after_them(tmp_path)
 
 
 @pytest.mark.skipif(worker._VM_READV is None, reason="process_vm_readv is Linux's")
-def test_the_output_process_reads_the_runs_own_logs(tmp_path, monkeypatch):
+def test_the_output_process_reads_the_runs_own_logs(tmp_path, monkeypatch, direct_here):
     """Where it may, the output process reads each row out of the run's own log arrays (the recorder
     keeps them apart, no row table, and the run copies nothing); every row arrives as logged."""
+    _needs_direct(direct_here)
     monkeypatch.setattr(worker.ChildOutputs, "direct_refused", False)
     modes = []
     real_close = worker.ChildOutputs.close
@@ -294,9 +321,10 @@ class _DiesAtTheFifthBatch(_Frames):
 
 
 @pytest.mark.skipif(worker._VM_READV is None, reason="process_vm_readv is Linux's")
-def test_a_run_whose_output_process_dies_goes_on_and_says_so_once(tmp_path, capfd):
+def test_a_run_whose_output_process_dies_goes_on_and_says_so_once(tmp_path, capfd, direct_here):
     """The run tells its rows without a system call, so it learns that the output process died only
     at close: it ends as it would without live (every variable equal), and one line says so."""
+    _needs_direct(direct_here)
     plain = simulate(_cfg()).dataset
     paced = Paced([_DiesAtTheFifthBatch(tmp_path / "never.json")], speed=0, process=True)
     live = simulate(_cfg(), observers=[paced]).dataset
