@@ -91,6 +91,57 @@ def test_compare_rejects_a_bad_roll_lag(tmp_path, capsys):
     assert "--roll-tau" in err and len(err.strip().splitlines()) == 1
 
 
+def test_compare_rejects_a_misspelt_auto(tmp_path, capsys):
+    assert main(["compare", str(CONFIGS / "imav2017.yaml"), "--out", str(tmp_path / "o"), "--roll-tau", "autoo"]) == 2
+    err = capsys.readouterr().err
+    assert "--roll-tau: expected auto, match, config or seconds" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.slow
+def test_compare_and_sweep_fly_one_kinematic_baseline(tmp_path):
+    """compare's default roll lag is a sweep's: the same number in compare.json, in the kinematic run's
+    config.yaml and summary.json, and in the config of a sweep's kinematic run of the same scenario."""
+    import yaml
+
+    from experiments.apps.sweep import load_sweep
+
+    out = tmp_path / "cmp"
+    assert main(["compare", str(CONFIGS / "imav2017.yaml"), "--out", str(out), "--set", "duration_s=30", "--quiet"]) == 0
+    r = json.loads((out / "compare.json").read_text())
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text(yaml.safe_dump({"base": str(CONFIGS / "imav2017.yaml"), "parameters": {"model": ["kinematic"]}}))
+    swept = yaml.safe_load(load_sweep(sweep).runs[0].config_yaml)["kinematic"]["roll_tau_s"]
+    assert r["roll_tau_s"] == swept and 0.1 < swept < 0.2 and r["roll_tau_source"].startswith("auto")
+    assert yaml.safe_load((out / "kinematic" / "config.yaml").read_text())["kinematic"]["roll_tau_s"] == swept
+    assert json.loads((out / "kinematic" / "summary.json").read_text())["kinematic_roll_tau_s"] == swept
+    assert json.loads((out / "jsbsim" / "summary.json").read_text())["kinematic_roll_tau_s"] is None
+
+
+def test_run_with_auto_flies_and_records_the_fitted_lag(tmp_path):
+    """`dcfsim run` resolves auto before the run: the run is the run of the fitted number given by hand, bit for
+    bit, and its config.yaml and summary.json say which lag flew; a shipped config keeps its own (0)."""
+    import yaml
+
+    from experiments.apps.compare import auto_roll_tau
+    from experiments.analysis.outputs import read_dataset
+
+    tau = auto_roll_tau(load_config(CONFIGS / "imav2017.yaml"))
+    base = ["run", str(CONFIGS / "imav2017.yaml"), "--set", "duration_s=25", "--quiet", "--no-plots"]
+    assert main([*base, "--out", str(tmp_path / "auto"), "--set", "kinematic.roll_tau_s=auto"]) == 0
+    assert main([*base, "--out", str(tmp_path / "given"), "--set", f"kinematic.roll_tau_s={tau!r}"]) == 0
+    assert main([*base, "--out", str(tmp_path / "shipped")]) == 0
+    a, g = (read_dataset(tmp_path / d / "timeseries.nc") for d in ("auto", "given"))
+    for name in a.data_vars:
+        np.testing.assert_array_equal(a[name].values, g[name].values, err_msg=name)
+    assert yaml.safe_load((tmp_path / "auto" / "config.yaml").read_text())["kinematic"]["roll_tau_s"] == tau
+    summaries = {d: json.loads((tmp_path / d / "summary.json").read_text()) for d in ("auto", "shipped")}
+    assert summaries["auto"]["kinematic_roll_tau_s"] == tau and summaries["shipped"]["kinematic_roll_tau_s"] == 0.0
+    # the two time names say what they measure, in the summary itself
+    d = summaries["auto"]["descriptions"]
+    assert "time to converge" in d["convergence_time_s"] and "not a time to converge" in d["time_synchronised_s"]
+
+
 # --- the design card's tolerances in wind ---------------------------------------------------------
 #
 # Without wind (tests/test_autopilot.py) the 6-DOF wing must converge within 25 % of the kinematic

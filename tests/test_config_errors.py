@@ -49,6 +49,11 @@ CASES = [
     ("period not a multiple of dt", _with(["formation", "period_s"], 0.55555), "formation.period_s:"),
     ("not a mapping", "- 1\n- 2\n", "top level must be a mapping"),
     ("unknown aircraft model", _with(["jsbsim"], {"aircraft": "nope"}), "jsbsim.aircraft: no JSBSim model 'nope'"),
+    ("roll lag neither seconds nor auto", _with(["kinematic", "roll_tau_s"], "autoo"),
+     'kinematic.roll_tau_s: expected seconds >= 0 or auto, got "autoo"'),
+    ("negative roll lag", _with(["kinematic", "roll_tau_s"], -0.5),
+     "kinematic.roll_tau_s: expected seconds >= 0 or auto, got -0.5"),
+    ("roll lag as a boolean", _with(["kinematic", "roll_tau_s"], True), "kinematic.roll_tau_s: expected"),
 ]
 
 
@@ -68,6 +73,12 @@ def test_bad_override_exits_2(tmp_path):
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "guidance.kd" in r.stderr
     r = _run(tmp_path, yaml.safe_dump(GOOD), "--set", "aircraft.7.alt_m=3")
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "aircraft.7" in r.stderr
+
+
+def test_bad_roll_lag_override_exits_2(tmp_path):
+    r = _run(tmp_path, yaml.safe_dump(GOOD), "--set", "kinematic.roll_tau_s=Auto")
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    assert 'kinematic.roll_tau_s: expected seconds >= 0 or auto, got "Auto"' in r.stderr
 
 
 def test_missing_file_exits_2(tmp_path):

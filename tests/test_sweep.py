@@ -58,6 +58,9 @@ def test_shipped_wind_sweep_is_3_winds_by_2_models_by_2_seeds():
         ({"seed": 3}, {}, "parameters.seed"),  # a grid needs lists
         ({"seed": [1]}, {"mode": "random"}, "n: required"),
         ({"seed": [1]}, {"mode": "sideways"}, "mode"),
+        ({"seed": [1]}, {"roll_tau": "autoo"}, "roll_tau"),
+        ({"kinematic.roll_tau_s": ["autoo"]}, {}, "kinematic.roll_tau_s: expected seconds >= 0 or auto"),
+        ({"kinematic.roll_tau_s": [-0.1]}, {}, "kinematic.roll_tau_s: expected seconds >= 0 or auto"),
     ],
 )
 def test_bad_sweep_file_exits_2_with_one_line_naming_the_field(tmp_path, capsys, parameters, extra, field):
@@ -283,3 +286,87 @@ def test_family_bands_leave_a_failed_run_out_of_every_metric(tmp_path):
     assert (b["runs"], b["converged"], b["failed"], b["short"]) == (4, 3, 1, {"wing15_wl08": "1/2"})
     assert b["phase_error_band_rad"]["high"] < 1.0  # not the failed run's 99
     assert "wl08 1/2" in bands_table(res["bands"])
+
+
+# --- the kinematic baseline (issue 38): roll_tau: auto, the default, as compare's ------------------------
+
+def test_kinematic_runs_of_a_sweep_fly_the_auto_roll_lag_by_default(tmp_path):
+    from experiments.apps.compare import auto_roll_tau, matched_roll_lag
+    from experiments.simulation.config import load_config
+
+    params = {"wind.speed_mps": [0.0, 5.0], "model": ["kinematic", "jsbsim"], "seed": [1, 2]}
+    taus = {(r.parameters["model"], r.parameters["wind.speed_mps"], r.parameters["seed"]):
+            yaml.safe_load(r.config_yaml)["kinematic"]["roll_tau_s"] for r in load_sweep(_sweep_file(tmp_path, params)).runs}
+    kin = {v for k, v in taus.items() if k[0] == "kinematic"}
+    # one baseline for every seed and wind: the fit is in still air with noise-free sensors
+    auto = auto_roll_tau(load_config(CONFIGS / "imav2017.yaml"))
+    assert kin == {auto} and 0.1 < auto < 0.2
+    # and it is the wing's lag: each seed's noisy fit (compare --roll-tau match) scatters about it by a few ms
+    for seed in (1, 2):
+        assert abs(matched_roll_lag(load_config(CONFIGS / "imav2017.yaml", [f"seed={seed}"])) - auto) < 0.005
+    assert {v for k, v in taus.items() if k[0] == "jsbsim"} == {0.0}  # the 6-DOF runs keep the config (unused)
+    # roll_tau: config keeps the base config's value; a value the sweep file sets is the one that flies
+    config = load_sweep(_sweep_file(tmp_path, params, roll_tau="config")).runs
+    assert {yaml.safe_load(r.config_yaml)["kinematic"]["roll_tau_s"] for r in config} == {0.0}
+    given = load_sweep(_sweep_file(tmp_path, {**params, "kinematic.roll_tau_s": [0.3]})).runs
+    assert {yaml.safe_load(r.config_yaml)["kinematic"]["roll_tau_s"] for r in given} == {0.3}
+    # auto written in a config is resolved whatever roll_tau says, before the run is hashed
+    mixed = load_sweep(_sweep_file(tmp_path, {"kinematic.roll_tau_s": ["auto"], "model": ["kinematic"]},
+                                   roll_tau="config")).runs
+    assert yaml.safe_load(mixed[0].config_yaml)["kinematic"]["roll_tau_s"] == auto
+
+
+def _csv_rows(path):
+    import csv
+
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_a_sweep_writes_stats_beside_its_table_and_a_line_per_run(tmp_path, capsys):
+    """stats.csv against the table: each group's mean, std and median recomputed here from summary.csv; a
+    run marked failed is counted in not_ok and left out; one progress line per finished run on stderr."""
+    import statistics
+
+    params = {"duration_s": [80.0], "wind.speed_mps": [0.0, 5.0], "model": ["kinematic"], "seed": [1, 2, 3]}
+    sw = load_sweep(_sweep_file(tmp_path, params))
+    out = tmp_path / "out"
+    run_sweep(sw, out, workers=1, plots=False, progress_lines=True)
+    err = capsys.readouterr().err.splitlines()
+    assert err[0] == "sweep: 6 runs, 0 already done, 6 to run"
+    assert [ln.split(" done")[0] for ln in err[1:]] == [f"sweep: {k}/6" for k in range(1, 7)]
+    assert all(r.run_id in ln and ln.endswith(": ok") for r, ln in zip(sw.runs, err[1:]))
+    table = _csv_rows(out / "summary.csv")
+    for row, run in zip(table, sw.runs):  # the sweep's own columns, from each run's own files
+        summary = json.loads((out / "runs" / run.run_id / "summary.json").read_text())
+        assert float(row["time_synchronised_s"]) == pytest.approx(np.mean(list(summary["time_synchronised_s"].values())),
+                                                                  rel=1e-15)
+        assert float(row["kinematic_roll_tau_s"]) == yaml.safe_load(run.config_yaml)["kinematic"]["roll_tau_s"]
+
+    def check(wind, metric, rows, not_ok):
+        stats = next(r for r in _csv_rows(out / "stats.csv")
+                     if r["wind.speed_mps"] == wind and r["metric"] == metric)
+        values = [float(r[metric]) for r in rows if r[metric] != ""]
+        assert (int(stats["runs"]), int(stats["not_ok"]), int(stats["n"])) == (3, not_ok, len(values))
+        assert float(stats["mean"]) == pytest.approx(statistics.fmean(values), rel=1e-15)
+        assert float(stats["median"]) == pytest.approx(statistics.median(values), rel=1e-15)
+        if len(values) > 1:
+            assert float(stats["std"]) == pytest.approx(statistics.stdev(values), rel=1e-12)
+            assert float(stats["ci90_low"]) <= statistics.fmean(values) <= float(stats["ci90_high"])
+
+    for wind in ("0.0", "5.0"):
+        here = [r for r in table if r["wind.speed_mps"] == wind]
+        for metric in ("convergence_time_s", "time_synchronised_s", "phase_error_band_rad"):
+            check(wind, metric, here, 0)
+    # a run that failed (its row says so, as a ground strike's would) is counted, and none of its numbers is used
+    victim = sw.runs[4]
+    row_file = out / "runs" / victim.run_id / "row.json"
+    row = json.loads(row_file.read_text())
+    row.update(status="ground strike: aircraft 1 at t=50.00 s", phase_error_band_rad=99.0)
+    row_file.write_text(json.dumps(row))
+    again = run_sweep(sw, out, workers=1, plots=False)
+    assert (again.ran, again.skipped) == (0, 6)
+    ok5 = [r for r in table if r["wind.speed_mps"] == "5.0" and r["run_id"] != victim.run_id]
+    check("5.0", "phase_error_band_rad", ok5, 1)
+    check("5.0", "convergence_time_s", ok5, 1)
+    check("0.0", "convergence_time_s", [r for r in table if r["wind.speed_mps"] == "0.0"], 0)

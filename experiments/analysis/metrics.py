@@ -385,6 +385,47 @@ def _holds_and_energy(ds: xr.Dataset, ids, after) -> dict:
     return out
 
 
+# What each of the summary's times measures: its ``descriptions`` entry (issue 38). Two of them are easily
+# confused: convergence_time_s is a time *to* converge (when the formation last entered the tolerance),
+# time_synchronised_s a time *spent* synchronised (how long each aircraft was inside it, in total).
+TIME_DESCRIPTIONS = {
+    "duration_s": "s from the start to the last logged sample (shorter than the config's duration_s if the run"
+                  " stopped early)",
+    "engage_s": "s from the start at which the formation control engages; before it the aircraft capture the curve",
+    "convergence_reference_s": "s from the start that convergence_time_s counts from: engage_s, or the last rejoin"
+                               " of an aircraft back from a fault",
+    "convergence_time_s": "s after convergence_reference_s at which the largest |phase error| over the edges between"
+                          " aircraft present at the end falls below convergence_tol_rad and stays below it to the"
+                          " end of the run: the time to converge (null: never, or the run stopped early)",
+    "time_in_formation_s": "per aircraft, s after engage_s spent in the formation (not away after a fault), in total",
+    "time_synchronised_s": "per aircraft, s after engage_s spent in the formation with every edge to a neighbour"
+                           " present within convergence_tol_rad, summed over the log whether or not it lasted: a"
+                           " time spent synchronised, not a time to converge (with no fault and no dip back out of"
+                           " the tolerance, about duration_s - engage_s - convergence_time_s)",
+    "kinematic_roll_tau_s": "s, the roll lag the kinematic model flew (kinematic.roll_tau_s, auto resolved to the"
+                            " lag fitted to the 6-DOF wing before the run); null for another model",
+    "wall_time_s": "s of wall clock the simulation took (set-up and loop), not of flight",
+}
+_PARAMETRIC_TIME_DESCRIPTIONS = {
+    name: f"s after engage_s from which {what} holds to the end of the run (null: not at the end)"
+    for name, what in (("path_convergence_time_s", "every aircraft within path_tol_m of the path"),
+                       ("coordination_convergence_time_s", "every edge's coordination error within convergence_tol_rad"),
+                       ("path_and_coordination_time_s", "both of those"),
+                       ("vertical_within_3m_time_s", "every aircraft within 3 m of the path vertically"))
+}
+
+
+def kinematic_roll_tau(a) -> float | None:
+    """The roll lag (s) a saved kinematic run flew, from its attributes' config; None for another model."""
+    if a.get("model") != "kinematic" or "config_yaml" not in a:
+        return None
+    import yaml
+
+    cfg = yaml.load(a["config_yaml"], Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)) or {}
+    tau = (cfg.get("kinematic") or {}).get("roll_tau_s", 0.0)
+    return float(tau) if isinstance(tau, (int, float)) else None
+
+
 def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float) -> dict:
     """The summary.json metrics (SI units) of a saved run.
 
@@ -429,6 +470,7 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         "formation_law": a.get("formation_law", "paper"),
         "guidance_phi": a.get("guidance_phi", "paper"),
         "n_aircraft": len(ids),
+        "kinematic_roll_tau_s": kinematic_roll_tau(a),
         "duration_s": float(t[-1]) if t.size else 0.0,
         "engage_s": engage,
         "convergence_tol_rad": tol,
@@ -467,4 +509,6 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     if "path_json" in a:  # the parametric field (issue 19)
         out["guidance_field"] = "parametric"
         out.update(parametric_metrics(ds))
+    out["descriptions"] = {k: v for k, v in {**TIME_DESCRIPTIONS, **_PARAMETRIC_TIME_DESCRIPTIONS}.items()
+                           if k in out or k == "wall_time_s"}
     return _finite_or_none(out)

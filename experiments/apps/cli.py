@@ -10,6 +10,7 @@ never a traceback); 130 interrupted by Ctrl-C (SIGINT), 143 terminated (SIGTERM:
 from __future__ import annotations
 
 import argparse
+import csv
 import sys
 import warnings
 from pathlib import Path
@@ -103,14 +104,16 @@ def _live_outputs(args):
 
 
 def _study_parsers(sub) -> None:
-    """The study tooling: compare, sweep, plot, export."""
+    """The study tooling: compare, sweep, stats, plot, export."""
     cmp_ = sub.add_parser("compare", help="run one config with both models; compare.json, overlay plots, report.md")
     cmp_.add_argument("config", type=Path, help="experiment config (YAML), flown by both models")
     cmp_.add_argument("--out", type=Path, required=True, help="output folder")
     cmp_.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                       help="override a config key (as for run)")
-    cmp_.add_argument("--roll-tau", default="match", metavar="SECONDS|match|config",
-                      help="kinematic roll lag: fitted to the 6-DOF wing (match, default), the config's, or a value")
+    cmp_.add_argument("--roll-tau", default="auto", metavar="auto|match|config|SECONDS",
+                      help="kinematic roll lag: auto (default, as a sweep's): fitted to the 6-DOF wing once per"
+                           " airframe; match: fitted with this config's seed (the rule before auto); config: the"
+                           " config's kinematic.roll_tau_s; or seconds")
     cmp_.add_argument("--quiet", action="store_true")
     cmp_.add_argument("--overwrite", action="store_true", help="replace the comparison already in --out (whole)")
     sw = sub.add_parser("sweep", help="grid or random sweep over config keys and seeds, resumable")
@@ -121,6 +124,18 @@ def _study_parsers(sub) -> None:
                     help="run on a Dask cluster: tcp://HOST:PORT, or 'local' for a LocalCluster")
     sw.add_argument("--quiet", action="store_true", help="no progress bar, no table on stdout")
     sw.add_argument("--no-plots", action="store_true")
+    st = sub.add_parser("stats", help="a sweep's statistics by group, and same-seed differences with bootstrap intervals")
+    st.add_argument("sweep_dir", type=Path, help="a sweep's output folder (its summary.csv)")
+    st.add_argument("--by", default=None, metavar="KEY[,KEY...]",
+                    help="swept keys to group by (default: every swept key but seed, as stats.csv)")
+    st.add_argument("--diff", default=None, metavar="KEY",
+                    help="also the paired differences between the values of this swept key (each minus the first)")
+    st.add_argument("--paired-by", default=None, metavar="KEY", help="with --diff: the key that pairs runs (default seed)")
+    st.add_argument("--metrics", default=None, metavar="NAME[,NAME...]",
+                    help="summary.csv columns to show (default: every numeric one; with --diff: convergence_time_s,"
+                         " time_synchronised_s)")
+    st.add_argument("--confidence", type=float, default=0.9, help="of the bootstrap intervals (default 0.9)")
+    st.add_argument("--seed", type=int, default=0, help="of the bootstrap resampling (default 0)")
     pl = sub.add_parser("plot", help="re-plot a saved run (its timeseries.nc)")
     pl.add_argument("run_dir", type=Path)
     pl.add_argument("--gif", action="store_true", help="also write plots/animation.gif")
@@ -205,6 +220,9 @@ def cmd_run(args) -> int:
     from experiments.analysis.outputs import check_out
 
     check_out(args.out, args.overwrite)  # refused before the run (OutputError: one line, 2)
+    from experiments.apps.compare import resolve_roll_tau
+
+    cfg = resolve_roll_tau(cfg)  # kinematic.roll_tau_s: auto -> the fitted lag, recorded in config.yaml
     live = _live_outputs(args)
     if live is None:
         return EXIT_BAD_INPUT
@@ -245,14 +263,14 @@ def cmd_compare(args) -> int:
     tau = args.roll_tau
     if tau == "config":
         tau = None
-    elif tau != "match":
+    elif tau not in ("auto", "match"):
         try:
             tau = float(tau)
         except ValueError:
             tau = -1.0
         if not (tau >= 0.0 and tau < 10.0):
-            print(f"dcfsim: error: --roll-tau: expected match, config or seconds in [0, 10), got {args.roll_tau!r}",
-                  file=sys.stderr)
+            print(f"dcfsim: error: --roll-tau: expected auto, match, config or seconds in [0, 10),"
+                  f" got {args.roll_tau!r}", file=sys.stderr)
             return EXIT_BAD_INPUT
     from experiments.analysis.outputs import check_out
     from experiments.apps.compare import compare
@@ -296,8 +314,9 @@ def cmd_sweep(args) -> int:
         print(f"sweep error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
     try:  # a write that fails is an OutputError: main's one line, 2
-        result = run_sweep(sweep, args.out, workers=workers, dask=args.dask,
-                           progress=not args.quiet and sys.stderr.isatty(), plots=not args.no_plots)
+        tty = sys.stderr.isatty()
+        result = run_sweep(sweep, args.out, workers=workers, dask=args.dask, progress=not args.quiet and tty,
+                           plots=not args.no_plots, progress_lines=not args.quiet and not tty)
     except SweepError as err:  # e.g. a Dask scheduler that does not answer
         print(f"sweep error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -307,8 +326,81 @@ def cmd_sweep(args) -> int:
 
         print(table_text(sweep.keys, result.rows), end="")
         print(f"{len(result.rows)} runs ({result.ran} run now, {result.skipped} already done),"
-              f" {len(bad)} not ok -> {args.out / 'summary.csv'}")
+              f" {len(bad)} not ok -> {args.out / 'summary.csv'}, {args.out / 'stats.csv'}")
     return EXIT_OK if not bad else EXIT_RUN_STOPPED
+
+
+def _keys_arg(flag: str, text: str, allowed: list[str], what: str) -> list[str] | None:
+    keys = [k.strip() for k in text.split(",") if k.strip()]
+    for k in keys:
+        if k not in allowed:
+            print(f"dcfsim: error: {flag}: {k!r} is not {what} (have: {', '.join(allowed) or 'none'})", file=sys.stderr)
+            return None
+    if not keys:
+        print(f"dcfsim: error: {flag}: no key given", file=sys.stderr)
+    return keys or None
+
+
+def cmd_stats(args) -> int:
+    from experiments.analysis.stats import (StatsError, differences_text, group_stats, numeric_metrics,
+                                            paired_differences, stats_text)
+    from experiments.apps.sweep import STAT_METRICS, read_summary
+
+    table = args.sweep_dir / "summary.csv"
+    if not table.is_file():
+        print(f"dcfsim: error: {args.sweep_dir}: no summary.csv (not a sweep's output folder)", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if not 0.0 < args.confidence < 1.0:
+        print(f"dcfsim: error: --confidence: expected a number in (0, 1), got {args.confidence:g}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if args.seed < 0:
+        print(f"dcfsim: error: --seed: must be at least 0, got {args.seed}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if args.paired_by is not None and args.diff is None:
+        print("dcfsim: error: --paired-by: pairs the runs of --diff, and there is no --diff", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        rows = read_summary(table)
+        header = list(rows[0]) if rows else []
+    except (OSError, ValueError, csv.Error) as err:
+        print(f"dcfsim: error: {table}: cannot read ({err})", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if "run_id" not in header or "status" not in header:
+        print(f"dcfsim: error: {table}: not a sweep's summary (no run_id and status columns)", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    # the swept keys sit between run_id and the metrics (experiments.apps.sweep.table_columns)
+    keys = header[header.index("run_id") + 1:header.index("status")]
+    if args.by is None:
+        by = [k for k in keys if k != "seed"]
+    elif (by := _keys_arg("--by", args.by, keys, "a swept key")) is None:
+        return EXIT_BAD_INPUT
+    # the table's numbers: a column no run has a value in (none converged) is still one
+    numeric = [m for m in STAT_METRICS if m in header] + [m for m in numeric_metrics(rows, keys) if m not in STAT_METRICS]
+    if args.metrics is not None:
+        if (metrics := _keys_arg("--metrics", args.metrics, numeric, "a numeric column of summary.csv")) is None:
+            return EXIT_BAD_INPUT
+    elif args.diff is not None:
+        metrics = [m for m in ("convergence_time_s", "time_synchronised_s") if m in numeric]
+    else:
+        metrics = numeric
+    diffs = None
+    if args.diff is not None:  # checked whole before anything is printed
+        if args.diff not in keys:
+            print(f"dcfsim: error: --diff: {args.diff!r} is not a swept key (have: {', '.join(keys)})", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        try:
+            diffs = paired_differences(rows, keys, by, args.diff, args.paired_by or "seed", metrics, args.confidence,
+                                       args.seed)
+        except StatsError as err:
+            print(f"dcfsim: error: {err}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+    # with --diff the table shows each of its values too: the differences are of those means' runs
+    shown = by if args.diff is None or args.diff in by else [*by, args.diff]
+    print(stats_text(group_stats(rows, shown, metrics, args.confidence, args.seed), shown, args.confidence), end="")
+    if diffs is not None:
+        print()
+        print(differences_text(diffs, args.diff, args.paired_by or "seed", args.confidence), end="")
+    return EXIT_OK
 
 
 def _saved_run(run_dir: Path):
@@ -380,8 +472,8 @@ def cmd_replay(args) -> int:
     return EXIT_OK
 
 
-_STUDY_COMMANDS = {"compare": cmd_compare, "sweep": cmd_sweep, "plot": cmd_plot, "export": cmd_export,
-                   "replay": cmd_replay}
+_STUDY_COMMANDS = {"compare": cmd_compare, "sweep": cmd_sweep, "stats": cmd_stats, "plot": cmd_plot,
+                   "export": cmd_export, "replay": cmd_replay}
 
 
 def main(argv=None) -> int:

@@ -48,6 +48,50 @@ def matched_roll_lag(cfg: Config) -> float:
     return fit_roll_lag(cfg.model_copy(update={"wind": WindConfig()}))
 
 
+# --- the kinematic baseline's roll lag: kinematic.roll_tau_s: auto -------------------------------
+
+AUTO = "auto"
+_QUIET_SENSORS = ("attitude_noise_deg", "rate_noise_dps", "rate_bias_dps", "airspeed_noise_mps", "altitude_noise_m",
+                  "climb_rate_noise_mps")
+_auto_memo: dict[str, float] = {}
+
+
+def _fit_setting(cfg: Config) -> Config:
+    """The 6-DOF wing the auto lag is fitted on: cfg's airframe, autopilot and fleet in still air with
+    noise-free sensors. Without noise the fit does not depend on the seed (the noisy fit moves by +-0.002 s
+    from seed to seed), so every seed and wind of a study flies one baseline."""
+    from experiments.simulation.config import KinematicConfig
+
+    quiet = cfg.sensors.model_copy(update=dict.fromkeys(_QUIET_SENSORS, 0.0))
+    gps = cfg.gps.model_copy(update={"noise_m": 0.0, "velocity_noise_mps": 0.0})
+    return cfg.model_copy(update={"model": "jsbsim", "wind": WindConfig(), "seed": 0, "sensors": quiet, "gps": gps,
+                                  "kinematic": KinematicConfig()})
+
+
+def auto_roll_tau(cfg: Config) -> float:
+    """The lag ``kinematic.roll_tau_s: auto`` stands for (s): the first-order lag fitted to the bank step of
+    cfg's 6-DOF wing (experiments.apps.matching) in the setting of ``_fit_setting``. Memoised per process on
+    that setting: a sweep fits once per airframe. No disk cache: the fit is 3.5 s of flight, about 0.05 s
+    once the wing's design is in the design cache, less than reading a file would save."""
+    from experiments.apps.matching import fit_roll_lag
+    from experiments.simulation.config import config_to_yaml
+
+    setting = _fit_setting(cfg)
+    key = config_to_yaml(setting)
+    if key not in _auto_memo:
+        _auto_memo[key] = fit_roll_lag(setting)
+    return _auto_memo[key]
+
+
+def resolve_roll_tau(cfg: Config) -> Config:
+    """cfg with ``kinematic.roll_tau_s: auto`` replaced by the fitted lag when the kinematic model flies it;
+    cfg itself otherwise (a number, or another model, which never reads the key). The resolved number is
+    what config.yaml, the dataset's config_yaml and summary.json's kinematic_roll_tau_s then record."""
+    if cfg.kinematic.roll_tau_s != AUTO or cfg.model != "kinematic":
+        return cfg
+    return cfg.model_copy(update={"kinematic": cfg.kinematic.model_copy(update={"roll_tau_s": auto_roll_tau(cfg)})})
+
+
 def model_configs(cfg: Config, roll_tau_s: float | None) -> dict[str, Config]:
     """The scenario as each model flies it: the same seed, the kinematic one with the given roll lag."""
     kin = cfg.model_copy(update={"model": "kinematic"})
@@ -209,14 +253,18 @@ def report_markdown(name: str, result: dict, plots: list[str]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def compare(cfg: Config, out_dir, roll_tau_s: float | str | None = "match", progress: bool = False,
+def compare(cfg: Config, out_dir, roll_tau_s: float | str | None = AUTO, progress: bool = False,
             run_plots: bool = True, overwrite: bool = False) -> dict:
     """Fly `cfg` with both models and write compare.json, the overlay plots and report.md to out_dir.
 
-    roll_tau_s: "match" fits the kinematic roll lag to the 6-DOF wing; None keeps the config's
-    ``kinematic.roll_tau_s``; a number sets it. The whole folder (both run folders, kinematic/ and
-    jsbsim/, and the comparison) is built aside and moved into place when complete; out_dir must be
-    new, empty, or (overwrite) hold an earlier comparison, replaced whole.
+    roll_tau_s: "auto" (the default, as a sweep's) flies the kinematic model with ``auto_roll_tau``, the
+    lag fitted to the 6-DOF wing once per airframe; "match" fits it on this very config (its seed and
+    sensor noise, in still air: the rule before auto, kept to reproduce earlier comparisons); None keeps
+    the config's ``kinematic.roll_tau_s`` (resolved if it is auto); a number sets it.
+
+    The whole folder (both run folders, kinematic/ and jsbsim/, and the comparison) is built aside and
+    moved into place when complete; out_dir must be new, empty, or (overwrite) hold an earlier
+    comparison, replaced whole.
     """
     check_out(out_dir, overwrite)
     with staged_dir(out_dir, overwrite) as staged:
@@ -226,8 +274,10 @@ def compare(cfg: Config, out_dir, roll_tau_s: float | str | None = "match", prog
 def _compare(cfg: Config, out: Path, roll_tau_s, progress: bool, run_plots: bool) -> dict:
     from experiments.apps.run import run_experiment
 
-    if roll_tau_s == "match":
-        tau, source = matched_roll_lag(cfg), "fitted to the 6-DOF wing's bank step"
+    if roll_tau_s == AUTO or (roll_tau_s is None and cfg.kinematic.roll_tau_s == AUTO):
+        tau, source = auto_roll_tau(cfg), "auto: fitted to the 6-DOF wing's bank step, still air, noise-free sensors"
+    elif roll_tau_s == "match":
+        tau, source = matched_roll_lag(cfg), "match: fitted to the 6-DOF wing's bank step with this config's seed"
     elif roll_tau_s is None:
         tau, source = cfg.kinematic.roll_tau_s, "from the config"
     else:

@@ -3,7 +3,10 @@
 Owns the sweep file format (grid or random over any config keys, applied like ``--set``), the
 identity of a run (the sha256 of its resolved config: its folder name and the resume key), the
 execution back-ends (in this process, a local process pool, a Dask cluster), ``summary.csv`` (one
-row per run, in the sweep's order, never in completion order) and the sweep plots.
+row per run, in the sweep's order, never in completion order), ``stats.csv`` beside it
+(``experiments.analysis.stats``) and the sweep plots. Its kinematic runs fly the roll lag fitted to the
+6-DOF wing unless the sweep file says otherwise (``roll_tau``; docs/sweeps.md), resolved before a run is
+hashed.
 
 Workers receive a config as YAML text and build their own simulator: an FGFDMExec cannot be
 pickled, and a config is all a run needs. A worker writes its run folder (config.yaml,
@@ -28,6 +31,7 @@ import json
 import math
 import shutil
 import sys
+import time
 import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -42,11 +46,16 @@ from experiments.analysis.outputs import (OutputError, output_error, process_ali
                                           write_text)
 
 ROW_FILE = "row.json"
-ROW_VERSION = 3  # bump when study_metrics changes: saved runs then get their rows recomputed, not rerun
+ROW_VERSION = 4  # bump when study_metrics changes: saved runs then get their rows recomputed, not rerun
 METRICS = (
-    "status", "convergence_time_s", "convergence_time_2tol_s", "final_phase_error_max_rad", "phase_error_band_rad", "radius_error_band_m",
-    "curve_error_band_m", "bank_saturated_s", "max_distance_from_center_m", "left_area", "energy_used_wh",
+    "status", "convergence_time_s", "convergence_time_2tol_s", "time_synchronised_s", "final_phase_error_max_rad",
+    "phase_error_band_rad", "radius_error_band_m", "curve_error_band_m", "bank_saturated_s", "max_distance_from_center_m",
+    "left_area", "energy_used_wh", "kinematic_roll_tau_s",
 )
+STATS_FILE = "stats.csv"
+# every number of the table, in stats.csv even where no run of a group has one (n 0: none converged, say)
+STAT_METRICS = tuple(m for m in METRICS if m not in ("status", "left_area"))
+ROLL_TAU_KEY = "kinematic.roll_tau_s"
 
 
 class SweepError(Exception):
@@ -80,6 +89,9 @@ class SweepFile(BaseModel):
     n: Annotated[int, Field(gt=0)] | None = None  # random: number of runs
     seed: Annotated[int, Field(ge=0)] = 0  # random: seed of the draws
     parameters: dict[str, list | _Range] = Field(min_length=1)
+    # the kinematic runs' roll lag where the sweep file does not set kinematic.roll_tau_s: auto (the lag
+    # fitted to the 6-DOF wing, as compare's default) or config (the base config's value)
+    roll_tau: Literal["auto", "config"] = "auto"
 
     @model_validator(mode="after")
     def _shape(self):
@@ -195,10 +207,26 @@ def load_sweep(path) -> Sweep:
             except ConfigError as err:
                 shown = ", ".join(f"{k}={v}" for k, v in {**shown_set, **assignment}.items())
                 raise SweepError(f"{path}: parameters ({shown}): {str(err).removeprefix('--set ')}") from None
+            cfg = _kinematic_baseline(cfg, spec, [*sc.set, *assignment], path)
             text = config_to_yaml(cfg)
             sweep.runs.append(SweepRun(index, {**shown_set, **assignment}, text, config_hash(text)))
             index += 1
     return sweep
+
+
+def _kinematic_baseline(cfg, spec: SweepFile, keys: list[str], path: Path):
+    """The run's config with its kinematic roll lag resolved, here, before it is hashed: the run's identity
+    (and the text a worker gets) holds the number that flies, fitted once per airframe in this process."""
+    from experiments.apps.compare import AUTO, resolve_roll_tau
+
+    explicit = any(k in (ROLL_TAU_KEY, "kinematic") for k in keys)
+    if cfg.model == "kinematic" and spec.roll_tau == AUTO and not explicit:
+        cfg = cfg.model_copy(update={"kinematic": cfg.kinematic.model_copy(update={"roll_tau_s": AUTO})})
+    try:
+        return resolve_roll_tau(cfg)
+    except Exception as err:  # noqa: BLE001 - whatever the 6-DOF wing raises: one line, before any run
+        raise SweepError(f"{path}: {ROLL_TAU_KEY}: auto: cannot fit the roll lag of the 6-DOF wing"
+                         f" {cfg.jsbsim.aircraft!r} ({type(err).__name__}: {err})") from None
 
 
 # --- one run: what a worker does ----------------------------------------------------------------
@@ -244,10 +272,16 @@ def completed_row(run_dir: Path, digest: str) -> dict | None:
 
 
 def _write_row(run_dir: Path, digest: str) -> dict:
+    from experiments.analysis.metrics import kinematic_roll_tau
     from experiments.analysis.study import study_metrics
 
-    row = {"config_hash": digest, "row_version": ROW_VERSION,
-           **study_metrics(read_dataset(run_dir / "timeseries.nc"))}
+    ds = read_dataset(run_dir / "timeseries.nc")
+    row = {"config_hash": digest, "row_version": ROW_VERSION, **study_metrics(ds)}
+    summary = json.loads((run_dir / "summary.json").read_text())
+    synced = [v for v in (summary.get("time_synchronised_s") or {}).values() if v is not None]
+    # a run that stopped early measured a truncated log: no figure, as for its convergence time
+    row["time_synchronised_s"] = float(np.mean(synced)) if synced and row["status"] == "ok" else None
+    row["kinematic_roll_tau_s"] = kinematic_roll_tau(ds.attrs)
     write_json(run_dir / ROW_FILE, row)  # last: its presence marks a finished run
     return row
 
@@ -500,15 +534,26 @@ def _start_folder(sweep: Sweep, out: Path) -> None:
         previous = out / "sweep.yaml"
         if previous.is_file() and previous.read_text() != text:
             (out / "summary.csv").unlink(missing_ok=True)
+            (out / STATS_FILE).unlink(missing_ok=True)
             shutil.rmtree(out / "plots", ignore_errors=True)
     except OSError as err:
         raise output_error(getattr(err, "filename", None) or out, err) from None
     write_text(out / "sweep.yaml", text)
 
 
+def _progress_line(done: int, total: int, failed: int, started: float, run: SweepRun, row: dict | None) -> str:
+    status = "error" if row is None else row.get("status")
+    shown = " ".join(f"{k}={v}" for k, v in run.parameters.items())
+    return (f"sweep: {done}/{total} done{f' ({failed} not ok)' if failed else ''}, {time.monotonic() - started:.0f} s;"
+            f" {run.run_id} {shown}: {status}")
+
+
 def run_sweep(sweep: Sweep, out_dir, workers: int = 1, dask: str | None = None, progress: bool = False,
-              plots: bool = True) -> SweepResult:
-    """Run the sweep's missing runs into out_dir/runs/<id>/ and write summary.csv (and plots/).
+              plots: bool = True, progress_lines: bool = False) -> SweepResult:
+    """Run the sweep's missing runs into out_dir/runs/<id>/ and write summary.csv, stats.csv (and plots/).
+
+    progress_lines: one plain line on stderr per finished run (for a log file, where the bar of
+    ``progress`` would be one line rewritten in place and shows nothing until the end).
 
     A run that raises is an error row (tried again by the next sweep); a write that fails (a full
     disk, a read-only folder: ``OutputError``) stops the sweep: the queued runs never start, the
@@ -531,7 +576,14 @@ def run_sweep(sweep: Sweep, out_dir, workers: int = 1, dask: str | None = None, 
     skipped = len(rows)
     by_hash: dict[str, dict] = {r["config_hash"]: r for r in rows.values()}
     failed: dict[str, str] = {}
+    started, finished, not_ok = time.monotonic(), 0, 0
+    if progress_lines:
+        print(f"sweep: {len(sweep.runs)} runs, {skipped} already done, {len(todo)} to run", file=sys.stderr, flush=True)
     for run, row, err in _execute(todo, workers, dask, progress):
+        finished += 1
+        not_ok += row is None or row.get("status") != "ok"
+        if progress_lines:
+            print(_progress_line(finished, len(todo), not_ok, started, run, row), file=sys.stderr, flush=True)
         if isinstance(err, OSError):  # the folder, not the run: every run after it would fail alike
             raise err if isinstance(err, OutputError) else output_error(out / "runs" / run.run_id, err)
         if err is not None:
@@ -546,6 +598,10 @@ def run_sweep(sweep: Sweep, out_dir, workers: int = 1, dask: str | None = None, 
             errors[run.index] = failed[run.config_hash]
             rows[run.index] = {"config_hash": run.config_hash, "status": f"error: {failed[run.config_hash]}"}
     write_text(out / "summary.csv", summary_csv(sweep, rows))
+    from experiments.analysis.stats import stats_csv
+
+    # from the table as written: `dcfsim stats` reads summary.csv, and must find these very numbers
+    write_text(out / STATS_FILE, stats_csv(read_summary(out / "summary.csv"), sweep.keys, list(STAT_METRICS)))
     ordered = [rows[r.index] | {"index": r.index, "run_id": r.run_id, **r.parameters} for r in sweep.runs]
     if plots:
         write_sweep_plots(ordered, sweep.keys, out / "plots")

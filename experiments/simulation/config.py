@@ -415,7 +415,9 @@ class AircraftConfig(_Strict):
 
 
 class KinematicConfig(_Strict):
-    roll_tau_s: NonNegFloat = 0.0  # first-order roll lag; 0 = instant bank
+    # first-order roll lag; 0 = instant bank; auto = the lag fitted to the 6-DOF wing's bank step, resolved
+    # before the run (experiments.apps.compare.resolve_roll_tau), never by the simulation itself
+    roll_tau_s: NonNegFloat | Literal["auto"] = 0.0
     # the vertical channel (guidance.field parametric on a 3-D path only; otherwise altitude is held exactly):
     # climb command k_h (h_sp - h) with k_h = autopilot.altitude_wn, clipped to +-max_climb_mps, followed by
     # the climb rate with this first-order time constant
@@ -424,6 +426,17 @@ class KinematicConfig(_Strict):
     # gusts only: the air-relative speed takes a change in the wind at once and returns to the setpoint
     # with this time constant (the 6-DOF airspeed hold: 1 / autopilot.speed_wn)
     airspeed_tau_s: PosFloat = 1.25
+
+    @model_validator(mode="before")
+    @classmethod
+    def _seconds_or_auto(cls, data):
+        # before the union is tried: its errors would be two (one per member), none naming both forms
+        if isinstance(data, dict) and "roll_tau_s" in data:
+            v = data["roll_tau_s"]
+            number = isinstance(v, (int, float)) and not isinstance(v, bool)
+            if not (v == "auto" and isinstance(v, str)) and not (number and math.isfinite(v) and v >= 0.0):
+                raise ValueError(f"roll_tau_s: expected seconds >= 0 or auto, got {json.dumps(v, default=str)}")
+        return data
 
 
 class OriginConfig(_Strict):
