@@ -202,7 +202,8 @@ def _steady(ds):
 def test_6dof_matches_the_kinematic_baseline_in_steady_wind(name):
     tol = WIND_TOLERANCES
     # The convergence time is one threshold crossing: over the draws it is held as the median ratio (seed
-    # 2017 on wind_5: 14.7 s 6-DOF against 22.0 s kinematic, 0.67; seeds 1-3 0.89-0.92; wind_3 0.98-1.01)
+    # 2017 on wind_5: 20.2 s 6-DOF against 22.1 s kinematic, 0.91; seeds 1-3 0.94-0.96; wind_3 1.00-1.01,
+    # re-measured for issue 38; 14.7 / 22.0 s, 0.67, when the block comment above was written)
     ratios, runs = [], []
     for seed in WIND_SEEDS:
         kin, six = _both_models(load_config(CONFIGS / f"{name}.yaml", [f"seed={seed}"]))

@@ -13,7 +13,7 @@ trajectory:
   direction: cw       # the paper's E circulates clockwise (Paparazzi s = +1)
 guidance:
   ke: 1.0e-3          # 1/m^2 on phi = dx^2 + dy^2 - R^2 (Paparazzi's normalised ke = 1 is 1/R^2 = 1.1e-3)
-  kd: 0.6             # 1/s; 6-DOF imav2017 bank std 2.2 deg at 0.6, 2.7 at 0.7, 3.4 at 0.8; classic loops 36.7 s at 0.7, 59.4 s at 0.8
+  kd: 0.6             # 1/s; 6-DOF imav2017 bank std 1.9 deg at 0.6, 2.1 at 0.7, 2.35 at 0.8; classic loops 29.3 s at 0.7, 77.9 s at 0.8
   max_bank_deg: 40.0  # small-wing roll setpoint limit (0.6-0.8 rad)
 formation:
   engage_s: 20.0      # the aircraft are on the circle by then
