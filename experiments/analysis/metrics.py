@@ -404,6 +404,9 @@ TIME_DESCRIPTIONS = {
                            " the tolerance, about duration_s - engage_s - convergence_time_s)",
     "kinematic_roll_tau_s": "s, the roll lag the kinematic model flew (kinematic.roll_tau_s, auto resolved to the"
                             " lag fitted to the 6-DOF wing before the run); null for another model",
+    "kd_used": "1/s, the guidance gain kd the run flew (guidance.kd, auto resolved to the gain designed for the"
+               " airframe before the run: docs/gain_design.md); not a time, listed here so that every resolved"
+               " setting is explained where it is reported",
     "wall_time_s": "s of wall clock the simulation took (set-up and loop), not of flight",
 }
 _PARAMETRIC_TIME_DESCRIPTIONS = {
@@ -415,15 +418,28 @@ _PARAMETRIC_TIME_DESCRIPTIONS = {
 }
 
 
+def _config_section(a, section: str) -> dict:
+    """One section of the config a saved run flew (its attributes' config_yaml; {} without one)."""
+    if "config_yaml" not in a:
+        return {}
+    import yaml
+
+    cfg = yaml.load(a["config_yaml"], Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)) or {}
+    return cfg.get(section) or {}
+
+
 def kinematic_roll_tau(a) -> float | None:
     """The roll lag (s) a saved kinematic run flew, from its attributes' config; None for another model."""
     if a.get("model") != "kinematic" or "config_yaml" not in a:
         return None
-    import yaml
-
-    cfg = yaml.load(a["config_yaml"], Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)) or {}
-    tau = (cfg.get("kinematic") or {}).get("roll_tau_s", 0.0)
+    tau = _config_section(a, "kinematic").get("roll_tau_s", 0.0)
     return float(tau) if isinstance(tau, (int, float)) else None
+
+
+def guidance_kd(a) -> float | None:
+    """The guidance gain kd (1/s) a saved run flew (guidance.kd: auto is resolved before the run)."""
+    kd = _config_section(a, "guidance").get("kd")
+    return float(kd) if isinstance(kd, (int, float)) and not isinstance(kd, bool) else None
 
 
 def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float) -> dict:
@@ -471,6 +487,7 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
         "guidance_phi": a.get("guidance_phi", "paper"),
         "n_aircraft": len(ids),
         "kinematic_roll_tau_s": kinematic_roll_tau(a),
+        "kd_used": guidance_kd(a),
         "duration_s": float(t[-1]) if t.size else 0.0,
         "engage_s": engage,
         "convergence_tol_rad": tol,

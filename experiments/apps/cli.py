@@ -181,11 +181,12 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
 def _load_config(args):
     """The config of CONFIG and --set, or None after one 'config error:' line on stderr; a run whose
     logs and schedules would not fit in memory is a config error too."""
+    from experiments.apps.gain_design import resolve_kd
     from experiments.simulation.config import ConfigError, load_config
     from experiments.simulation.sizing import check_run_size
 
     try:
-        cfg = load_config(args.config, args.overrides)
+        cfg = resolve_kd(load_config(args.config, args.overrides))  # guidance.kd: auto -> the designed gain
         check_run_size(cfg)
         return cfg
     except ConfigError as err:

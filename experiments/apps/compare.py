@@ -18,6 +18,7 @@ import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from experiments.simulation.config import Config, WindConfig  # noqa: E402
+from experiments.apps.gain_design import resolve_kd  # noqa: E402
 from experiments.analysis.metrics import curve_of  # noqa: E402
 from experiments.analysis.study import history_difference, study_metrics  # noqa: E402
 from experiments.analysis.outputs import check_out, read_dataset, save_figure, staged_dir, write_json, write_text  # noqa: E402
@@ -267,6 +268,7 @@ def compare(cfg: Config, out_dir, roll_tau_s: float | str | None = AUTO, progres
     comparison, replaced whole.
     """
     check_out(out_dir, overwrite)
+    cfg = resolve_kd(cfg)  # guidance.kd: auto -> the gain designed for jsbsim.aircraft, both models fly it
     with staged_dir(out_dir, overwrite) as staged:
         return _compare(cfg, staged, roll_tau_s, progress, run_plots)
 

@@ -41,6 +41,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from experiments.apps.gain_design import resolve_kd
 from experiments.simulation.config import ConfigError, apply_override, config_to_yaml, parse_config
 from experiments.analysis.outputs import (OutputError, output_error, process_alive, read_dataset, remove_stale, write_json,
                                           write_text)
@@ -203,7 +204,7 @@ def load_sweep(path) -> Sweep:
                 for key, value in list(sc.set.items()) + list(assignment.items()):
                     # JSON is valid YAML: the value reaches the config exactly as the sweep file wrote it
                     apply_override(data, f"{key}={json.dumps(value)}")
-                cfg = parse_config(data)
+                cfg = resolve_kd(parse_config(data))  # guidance.kd: auto -> the gain designed for the airframe
             except ConfigError as err:
                 shown = ", ".join(f"{k}={v}" for k, v in {**shown_set, **assignment}.items())
                 raise SweepError(f"{path}: parameters ({shown}): {str(err).removeprefix('--set ')}") from None

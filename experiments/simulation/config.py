@@ -221,7 +221,9 @@ class GuidanceConfig(_Strict):
     field: Literal["implicit", "parametric"] = "implicit"
     parametric: ParametricConfig = ParametricConfig()
     ke: PosFloat = 1.0e-3  # 1/m^2, on phi = dx^2 + dy^2 - R^2
-    kd: PosFloat = 0.6  # 1/s (above it the 6-DOF wing's bank swings more and the classic loops slow: configs/imav2017.yaml)
+    # 1/s (above it the 6-DOF wing's bank swings more and the classic loops slow: configs/imav2017.yaml); auto = the
+    # gain designed from jsbsim.aircraft's linear model, resolved before the run (experiments.apps.gain_design)
+    kd: PosFloat | Literal["auto"] = 0.6
     max_bank_deg: Annotated[float, Field(gt=0.0, lt=85.0)] = 40.0
     rate_hz: PosFloat = 20.0  # GVF task rate (Paparazzi runs it in navigation, 16-20 Hz)
     # the circle's implicit function: paper (dx^2 + dy^2 - R^2, gain ke) or paparazzi (its ellipse with
@@ -229,6 +231,17 @@ class GuidanceConfig(_Strict):
     # None: paparazzi when formation.law is paparazzi, paper otherwise
     phi: GuidancePhi | None = None
     ellipse_ke: PosFloat | None = None  # GVF_ELLIPSE_KE (dimensionless); None: ke R^2, the same gain at u_r = 0
+
+    @model_validator(mode="before")
+    @classmethod
+    def _kd_or_auto(cls, data):
+        # before the union is tried: its errors would be two (one per member), none naming both forms
+        if isinstance(data, dict) and "kd" in data:
+            v = data["kd"]
+            number = isinstance(v, (int, float)) and not isinstance(v, bool)
+            if not (v == "auto" and isinstance(v, str)) and not (number and math.isfinite(v) and v > 0.0):
+                raise ValueError(f"kd: expected a gain > 0 (1/s) or auto, got {json.dumps(v, default=str)}")
+        return data
 
 
 class GraphConfig(_Strict):
@@ -543,6 +556,8 @@ class Config(_Strict):
     @model_validator(mode="after")
     def _cross_checks(self):
         check_registered("model", self.model, VEHICLES, "vehicle model")
+        if (check := getattr(VEHICLES[self.model], "check_config", None)) is not None:
+            check(self)  # what the kind cannot fly (array6dof: JSBSim's own turbulence), one line
         # logging and the formation task fall on the model's ticks (the 6-DOF loops' control period)
         base, label = self.step_s, VEHICLES[self.model].tick_name(self)
         for field, value in (("log_dt_s", self.log_dt_s), ("formation.period_s", self.formation.period_s)):
