@@ -297,3 +297,34 @@ def test_a_model_reading_reported_values_gets_them_every_frame(tmp_path):
         a = np.array([f["aero/test/reported"] for f in fdms])
         assert np.abs(a - fleet.P[fleet.m.store.index["aero/test/reported"]]).max() <= 1e-9 * np.abs(a).max(), s
     assert np.ptp(a) > 0.1
+
+
+def test_a_reader_and_a_writer_are_the_property_interface_resolved_once():
+    p = Pair("wing15", 3, seed=8)
+    f = p.fleet
+    names = [k for k in f.property_names() if not k.startswith(("ic/", "simulation/"))][::7]
+    assert len(names) > 20
+    read = f.reader(names)
+    for _ in range(3):
+        p.run()
+        got = read()  # after each frame: the lazily reported values (Euler angles, vc) refreshed as by f[name]
+        assert got.shape == (len(names), 3)
+        for i, k in enumerate(names):
+            np.testing.assert_array_equal(got[i], f[k], err_msg=k)
+    write = f.writer("atmosphere/wind-north-fps")
+    write([1.0, 2.0, 3.0])
+    assert f["atmosphere/wind-north-fps"].tolist() == [1.0, 2.0, 3.0]
+    f.run()
+    other, calm = Pair("wing15", 3, seed=8), Pair("wing15", 3, seed=8)  # written through fleet[name]; not at all
+    for _ in range(3):
+        other.run()
+        calm.run()
+    other.fleet["atmosphere/wind-north-fps"] = [1.0, 2.0, 3.0]
+    other.fleet.run()
+    calm.fleet.run()
+    np.testing.assert_array_equal(other.fleet["velocities/vc-fps"], f["velocities/vc-fps"])
+    assert (f["velocities/vc-fps"] != calm.fleet["velocities/vc-fps"]).all()  # the wind was felt
+    with pytest.raises(KeyError, match="ic/"):
+        f.reader(["ic/u-fps"])
+    with pytest.raises(KeyError, match="writable"):
+        f.writer("forces/fbx-aero-lbs")

@@ -505,6 +505,55 @@ class Fleet:
             return
         raise KeyError(f"{normalize(name)!r} is computed by the equations of motion (read-only)")
 
+    def reader(self, names):
+        """A function of no arguments that reads ``names`` at once, as an array (len(names), n): row i is
+        ``self[names[i]]``. The names are resolved here, once; for a caller that reads the same
+        properties every frame (fdm/array6dof_wings.py), where resolving each name per read costs more
+        than the frame. Only the properties of the store and of the equations of motion (not ic/)."""
+        looks = [self._lookup(name) for name in names]
+        bad = [name for name, (kind, _, _) in zip(names, looks) if kind not in ("p", "b")]
+        if bad:
+            raise KeyError(f"{bad[0]!r}: a reader reads the model's and the equations of motion's properties"
+                           " (ic/ and integrator settings through fleet[name])")
+        p_at = [i for i, (kind, _, _) in enumerate(looks) if kind == "p"]
+        b_at = [i for i, (kind, _, _) in enumerate(looks) if kind == "b"]
+        p_rows = np.array([looks[i][1] for i in p_at], dtype=np.intp)
+        b_cols = np.array([looks[i][1] for i in b_at], dtype=np.intp)
+        # the values FGAuxiliary reports only on demand (``_refresh``) among them
+        lazy = any(int(r) in self._lazy_p for r in p_rows) or any(B.NHOT <= int(c) < B.NAUX for c in b_cols)
+        k = len(looks)
+
+        def read() -> np.ndarray:
+            if lazy and self._cold_stale:
+                self._refresh()
+            out = np.empty((k, self.n))
+            if p_at:
+                out[p_at] = self.P[p_rows]
+            if b_at:
+                out[b_at] = self.out.block[:, b_cols].T
+            return out
+
+        return read
+
+    def writer(self, name: str):
+        """A function of one value (an array of n or a scalar) that does ``self[name] = value`` with the
+        name resolved once (see ``reader``); only a writable property of the model's store."""
+        kind, key, _ = self._lookup(name)
+        s = self.m.store
+        if kind != "p" or s.names[key] not in s.writable:
+            raise KeyError(f"{normalize(name)!r}: a writer writes a writable property of the model (fleet[name] = v"
+                           " for the others)")
+        wind = self._wind_rows.index(key) if key in self._wind_rows else None
+        shape = (self.n,)
+
+        def write(value) -> None:
+            v = np.broadcast_to(np.asarray(value, dtype=np.float64), shape)
+            self.P[key] = v
+            if wind is not None:
+                self._wind[:, wind] = v
+
+        return write
+
     def property_names(self) -> list:
         names = [k for k in self.m.store.names if not k.startswith("#")]
         return sorted(set(names) | set(IC_NAMES) | set(B.OUT_NAMES) | set(self.integrator_names))

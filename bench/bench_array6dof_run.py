@@ -1,0 +1,202 @@
+"""imav2017 on model array6dof against model jsbsim and a bare round-robin FGFDMExec.run() (issue 40, item 3).
+
+Measured in one run, on the same machine state: the 150 s imav2017 run's loop and setup + loop wall time
+on ``model: array6dof`` and on ``model: jsbsim``, and the bare JSBSim baseline: ``FGFDMExec.run()`` of the
+same 3 wings (built from the same config: same trim, same places), round-robin as the loop steps them,
+for the same number of frames (150 s x fdm_rate_hz per wing), nothing else. Issue 40's first target:
+array6dof loop <= 0.5x the bare run(), setup + loop <= 1.0x. The rounds interleave the three (bare,
+jsbsim, array6dof, bare) and the ratios printed are the medians over the rounds, each against the mean
+of the bare figures taken just before and after it, so a busy machine slows both sides alike.
+
+The first array6dof set-up in a process (the twin's XML model read and its compiled kernels loaded from
+numba's on-disk cache) is reported on its own, not judged; the judged set-ups are the later ones.
+
+Then where the array6dof loop's time goes, per part (a second, instrumented run of the same config):
+the twin's frames (``Fleet.run``, and inside it each of its steps, by cProfile on a bare fleet), the wing
+I/O of fdm/array6dof_wings.py (property writes and reads, conversions), the autopilot and sensors, and
+the rest of the run loop (guidance, formation nodes and radio, GPS, recorder).
+
+    python bench/bench_array6dof_run.py [--rounds 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import pstats
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from experiments.simulation.config import load_config
+from experiments.simulation.runner import simulate
+
+CONFIG = Path(__file__).resolve().parents[1] / "experiments" / "configs" / "imav2017.yaml"
+
+
+def bare_s(cfg, frames_per_wing: int) -> float:
+    """Wall time of FGFDMExec.run() of the config's wings, round-robin per control tick (controls at trim)."""
+    from experiments.simulation.vehicles import SixDofVehicles
+
+    v = SixDofVehicles(cfg.model_copy(update={"model": "jsbsim"}))
+    runs = [w._fdm.run for w in v.wings]  # the benchmark times raw JSBSim
+    sub = v.substeps
+    t0 = time.perf_counter()
+    for _ in range(frames_per_wing // sub):
+        for run in runs:
+            for _ in range(sub):
+                run()
+    return time.perf_counter() - t0
+
+
+class Timer:
+    """Accumulated wall time of wrapped callables, by part."""
+
+    def __init__(self):
+        self.s: dict[str, float] = {}
+        self.calls: dict[str, int] = {}
+
+    def wrap(self, obj, name: str, part: str):
+        f = getattr(obj, name)
+        acc = self
+
+        def timed(*a, **k):
+            t0 = time.perf_counter()
+            try:
+                return f(*a, **k)
+            finally:
+                acc.s[part] = acc.s.get(part, 0.0) + time.perf_counter() - t0
+                acc.calls[part] = acc.calls.get(part, 0) + 1
+
+        setattr(obj, name, timed)
+        return f
+
+
+def parts(cfg) -> tuple[dict, dict, float]:
+    """One instrumented array6dof run: seconds per part of the loop, calls, and the loop's wall time."""
+    import autopilot.fleet as AF
+    import autopilot.sensors as AS
+    import fdm.array6dof.fleet as FL
+    import fdm.array6dof_wings as AW
+
+    t = Timer()
+    saved = [(FL.Fleet, "run", t.wrap(FL.Fleet, "run", "twin frames (Fleet.run)")),
+             (AW.ArrayWings, "fly", t.wrap(AW.ArrayWings, "fly", "wing I/O + twin frames")),
+             (AW.ArrayWings, "fly_rows", t.wrap(AW.ArrayWings, "fly_rows", "wing I/O + twin frames")),
+             (AW.ArrayWings, "log_values", t.wrap(AW.ArrayWings, "log_values", "wing I/O (log, wind)")),
+             (AW.ArrayWings, "wind_enu", t.wrap(AW.ArrayWings, "wind_enu", "wing I/O (log, wind)")),
+             (AW.ArrayWings, "set_gust_enu", t.wrap(AW.ArrayWings, "set_gust_enu", "wing I/O (log, wind)")),
+             (AF.FleetAutopilot, "update_rows", t.wrap(AF.FleetAutopilot, "update_rows", "autopilot")),
+             (AF.FleetAutopilot, "update", t.wrap(AF.FleetAutopilot, "update", "autopilot")),
+             (AS.AttitudeSensors, "sense_rows", t.wrap(AS.AttitudeSensors, "sense_rows", "sensors")),
+             (AS.AttitudeSensors, "sense", t.wrap(AS.AttitudeSensors, "sense", "sensors"))]
+    try:
+        r = simulate(cfg)
+    finally:
+        for cls, name, f in saved:
+            setattr(cls, name, f)
+    s = dict(t.s)
+    frames = s.pop("twin frames (Fleet.run)", 0.0)
+    io = s.pop("wing I/O + twin frames", 0.0) - frames  # fly() less the frames it ran
+    s = {"twin frames (Fleet.run)": frames, "wing I/O: fly() writes, reads, conversions": io, **s}
+    s["rest of the loop (guidance, formation, GPS, log, vehicle glue)"] = r.loop_s - sum(s.values())
+    return s, t.calls, r.loop_s
+
+
+def fleet_profile(cfg, frames: int = 6000) -> list[tuple[str, float, int]]:
+    """cProfile of Fleet.run() alone (3 wings at their trimmed start): per function, us per frame."""
+    from experiments.simulation.vehicles import VEHICLES
+
+    v = VEHICLES["array6dof"](cfg)
+    fleet = v.fleet.fleet
+    for _ in range(200):
+        fleet.run()
+    pr = cProfile.Profile()
+    pr.enable()
+    for _ in range(frames):
+        fleet.run()
+    pr.disable()
+    st = pstats.Stats(pr)
+    rows = []
+    for (file, line, fn), (cc, nc, tt, ct, callers) in st.stats.items():
+        rows.append((f"{Path(file).name}:{fn}", tt / frames * 1e6, nc // frames))
+    rows.sort(key=lambda r: -r[1])
+    return rows
+
+
+def fresh_process(model: str) -> tuple[float, float]:
+    """setup_s and loop_s of the 150 s imav2017 run in a new interpreter (the design and kernel caches on disk)."""
+    code = ("from experiments.simulation.config import load_config\n"
+            "from experiments.simulation.runner import simulate\n"
+            f"r = simulate(load_config({str(CONFIG)!r}, ['model={model}'])); print(r.setup_s, r.loop_s)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         cwd=CONFIG.parents[2]).stdout.split()
+    return float(out[-2]), float(out[-1])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--rounds", type=int, default=3)
+    args = ap.parse_args()
+    cfg_j = load_config(CONFIG, ["model=jsbsim"])
+    cfg_a = load_config(CONFIG, ["model=array6dof"])
+    frames = cfg_j.ticks(cfg_j.duration_s) * int(round(cfg_j.jsbsim.fdm_rate_hz / cfg_j.jsbsim.control_rate_hz))
+    n = len(cfg_j.aircraft)
+    t0 = time.perf_counter()
+    first = simulate(cfg_a.model_copy(update={"duration_s": 5.0}))
+    first_s = time.perf_counter() - t0
+    simulate(cfg_j.model_copy(update={"duration_s": 5.0}))  # trim and gain design: cached per process
+    rows = []
+    for _ in range(args.rounds):
+        b0 = bare_s(cfg_j, frames)
+        j = simulate(cfg_j)
+        a = simulate(cfg_a)
+        b1 = bare_s(cfg_j, frames)
+        bare = 0.5 * (b0 + b1)
+        rows.append(dict(bare=bare, j_setup=j.setup_s, j_loop=j.loop_s, a_setup=a.setup_s, a_loop=a.loop_s,
+                         ok=(j.status, a.status)))
+    med = {k: statistics.median(r[k] for r in rows) for k in ("bare", "j_setup", "j_loop", "a_setup", "a_loop")}
+
+    def ratio(num):
+        return statistics.median(num(r) / r["bare"] for r in rows)
+
+    def vs_jsbsim(num, den):
+        return statistics.median(num(r) / den(r) for r in rows)
+
+    hz = cfg_j.jsbsim.fdm_rate_hz
+    print(f"imav2017, {n} wings, {cfg_j.duration_s:g} s = {frames} frames per wing at {hz:g} Hz "
+          f"(median of {args.rounds} interleaved rounds; statuses {rows[0]['ok']})")
+    per = med["bare"] / (frames * n) * 1e6
+    print(f"  bare FGFDMExec.run() round-robin:  {med['bare']:.3f} s  ({per:.2f} us per aircraft-frame)")
+    j_loop, j_all = ratio(lambda r: r["j_loop"]), ratio(lambda r: r["j_setup"] + r["j_loop"])
+    print(f"  jsbsim:     setup {med['j_setup']:.3f} s  loop {med['j_loop']:.3f} s  ->  loop {j_loop:.2f}x, "
+          f"setup + loop {j_all:.2f}x bare")
+    a_loop, a_all = ratio(lambda r: r["a_loop"]), ratio(lambda r: r["a_setup"] + r["a_loop"])
+    print(f"  array6dof:  setup {med['a_setup']:.3f} s  loop {med['a_loop']:.3f} s  ->  loop {a_loop:.2f}x "
+          f"(target <= 0.5: {'met' if a_loop <= 0.5 else 'NOT met'}), setup + loop {a_all:.2f}x "
+          f"(target <= 1.0: {'met' if a_all <= 1.0 else 'NOT met'}) bare")
+    loop_r = vs_jsbsim(lambda r: r["a_loop"], lambda r: r["j_loop"])
+    all_r = vs_jsbsim(lambda r: r["a_setup"] + r["a_loop"], lambda r: r["j_setup"] + r["j_loop"])
+    print(f"  array6dof / jsbsim:  loop {loop_r:.2f}x, setup + loop {all_r:.2f}x")
+    print(f"  first array6dof run in this process (5 s): setup {first.setup_s:.3f} s (twin model read, kernels "
+          f"from the disk cache; reported, not judged), wall with the run's imports {first_s:.3f} s")
+    for model in ("jsbsim", "array6dof"):  # a fresh process each, as `dcfsim run` is
+        setup, loop = fresh_process(model)
+        print(f"  fresh process, model {model}: setup {setup:.3f} s, loop {loop:.3f} s (setup + loop "
+              f"{(setup + loop) / med['bare']:.2f}x bare; reported, not judged)")
+    s, calls, loop = parts(cfg_a)
+    ticks = cfg_a.ticks(cfg_a.duration_s)
+    print(f"array6dof loop by part (instrumented run, loop {loop:.3f} s, {ticks} control ticks):")
+    for k, v in s.items():
+        print(f"  {k:62s} {v:7.3f} s  {v / loop * 100:5.1f} %  {v / ticks * 1e6:7.1f} us per tick")
+    prof = fleet_profile(cfg_a)
+    total = sum(r[1] for r in prof)
+    print(f"Fleet.run() alone, cProfile ({n} wings; {total:.1f} us per frame under the profiler), top parts:")
+    for name, us, nc in prof[:12]:
+        print(f"  {name:58s} {us:6.2f} us per frame  ({nc} calls)")
+
+
+if __name__ == "__main__":
+    main()

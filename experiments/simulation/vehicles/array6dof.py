@@ -1,0 +1,111 @@
+"""The 6-DOF model on the array twin as a vehicle kind: ``model: array6dof``.
+
+The same aircraft, autopilot (``autopilot.fleet.FleetAutopilot`` with the gains designed from each
+wing's trimmed linear model, ``design_cache.trimmed_design``), sensors, guidance, formation, wind and
+shared turbulence field as ``model: jsbsim`` (``sixdof.SixDofVehicles``, whose control tick, reads,
+logged extras and failure checks this kind inherits), with the JSBSim wings replaced by one
+``fdm.array6dof.Fleet`` of all wings (``fdm.array6dof_wings.ArrayWings``). It reads the config's
+``jsbsim:`` section (aircraft, pack, rates, initial soc, ESC) as the jsbsim model does. JSBSim's own
+Dryden turbulence (``wind.turbulence.source: jsbsim``) is not in the twin: refused at config load
+(``check_config``) and at build.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import ClassVar
+
+import numpy as np
+
+from autopilot.design import DesignTargets
+from autopilot.fleet import FleetAutopilot
+from autopilot.loops import TECS, Autopilot
+from autopilot.sensors import AttitudeSensors
+from experiments.runfile import WIND_VARS
+from experiments.simulation.streams import Stream, rng_for
+from experiments.simulation.vehicles.base import build_air, check_kind, register_vehicle
+from experiments.simulation.vehicles.design_cache import trimmed_design
+from experiments.simulation.vehicles.sixdof import SIXDOF_VARS, SixDofVehicles
+from fdm.records import FleetState
+
+
+@register_vehicle
+class ArraySixDofVehicles(SixDofVehicles):
+    """The wings of ``model: jsbsim`` flown as one array twin, under the same autopilot and sensors."""
+
+    kind: ClassVar[str] = "array6dof"
+    log_vars: ClassVar[dict[str, tuple[str, str]]] = {**WIND_VARS, **SIXDOF_VARS}
+    # one more aircraft: 69 KiB traced (tracemalloc, 50 -> 550 wings), of which the twin's rows and state are
+    # 5.4 KiB and the rest its autopilot, sensors and init; the fleet's fixed cost (the model, the compiled
+    # kernels) is not per aircraft
+    memory_per_aircraft_bytes: ClassVar[float] = 0.25 * 2**20
+
+    @staticmethod
+    def check_config(cfg) -> None:
+        """What this kind cannot fly, as one line (the config's validation calls it)."""
+        from fdm.array6dof_wings import TURBULENCE_REFUSAL
+
+        t = cfg.wind.turbulence
+        if t is not None and t.source == "jsbsim":
+            raise ValueError(TURBULENCE_REFUSAL)
+
+    def __init__(self, cfg) -> None:
+        from fdm.array6dof_wings import ArrayWings, TwinTurbulenceError
+        from fdm.jsbsim_wing import GeodeticOrigin, WingParams
+        from fdm.trim import wing_init
+
+        check_kind(type(self), cfg)
+        try:
+            self.check_config(cfg)  # a config built without validation (model_copy) is refused here
+        except ValueError as err:
+            raise TwinTurbulenceError(str(err)) from None
+        j = cfg.jsbsim
+        self.cfg = cfg
+        self.n = len(cfg.aircraft)
+        self.dt_s = self.tick_s(cfg)  # one tick: the control period
+        self.fdm_dt_s = 1.0 / j.fdm_rate_hz
+        self.substeps = int(round(j.fdm_rate_hz / j.control_rate_hz))  # FDM steps per control tick
+        origin = (cfg.origin.lat_deg, cfg.origin.lon_deg, cfg.origin.alt_m)
+        params = WingParams(model=j.aircraft, pack=j.pack, dt_s=self.fdm_dt_s, origin=GeodeticOrigin(*origin),
+                            esc_brake=j.esc_brake)
+        we, wn = cfg.wind.en_mps
+        self.air = build_air(cfg)  # the shared field (None without turbulence)
+        max_bank = math.radians(cfg.guidance.max_bank_deg)
+        targets = DesignTargets(**cfg.autopilot.design_targets(), control_period_s=1.0 / j.control_rate_hz)
+        self.autopilots, self.gains, inits = [], [], []
+        s = cfg.sensors
+        for a in cfg.aircraft:
+            tp, coeffs, gains = trimmed_design(j.aircraft, j.pack, a.airspeed_mps, origin, targets)
+            inits.append(wing_init(tp, a.east_m, a.north_m, a.alt_m, a.heading_rad, soc=j.initial_soc))
+            self.gains.append(gains)
+            tecs = None
+            if cfg.autopilot.vertical == "tecs":
+                tecs = TECS(gains, coeffs.a_v2, targets.altitude_wn, targets.speed_wn)
+            self.autopilots.append(Autopilot(gains, max_bank, tecs))
+        self.autopilot = FleetAutopilot.from_autopilots(self.autopilots)
+        self.sensors = AttitudeSensors([rng_for(cfg.seed, Stream.SENSORS, a.id) for a in cfg.aircraft],  # by id: paired
+                                       math.radians(s.attitude_noise_deg), math.radians(s.rate_noise_dps),
+                                       math.radians(s.rate_bias_dps), s.altitude_noise_m, s.airspeed_noise_mps,
+                                       s.climb_rate_noise_mps)
+        self.fleet = ArrayWings(params, inits, wind_enu_mps=(we, wn, 0.0))
+        self.wings = []  # no per-wing JSBSim model: the fleet is one array (self.fleet.fleet)
+        self._rows = self.autopilot.backend == "scalar"
+        n = self.n
+        # the buffers, views and setpoints of SixDofVehicles (see there)
+        self._sensed = np.zeros((13, n))
+        b = self._sensed
+        self._arr = {"east_m": b[0], "north_m": b[1], "up_m": b[2], "vel_e_mps": b[3], "vel_n_mps": b[4],
+                     "airspeed_mps": b[5], "bank_rad": b[6], "heading_e": np.zeros(n), "heading_n": np.zeros(n)}
+        self._logged = np.zeros((len(self._EXTRA_COLS), n))
+        self._wind = np.zeros((3, n))
+        self._extra = {k: np.zeros(n) for k in {**SIXDOF_VARS, **WIND_VARS}}
+        self._extra.update(zip(self._EXTRA_COLS, self._logged))
+        self._extra.update(zip(("wind_e_mps", "wind_n_mps", "wind_u_mps"), self._wind))
+        self._tick = 0
+        self._failure = None
+        a = self._arr
+        self._fleet_state = FleetState(a["east_m"], a["north_m"], a["up_m"], a["vel_e_mps"], a["vel_n_mps"],
+                                       a["airspeed_mps"], a["heading_e"], a["heading_n"], a["bank_rad"])
+        self._extra["alt_sp_m"][:] = [a.alt_m for a in cfg.aircraft]
+        self._extra["airspeed_sp_mps"][:] = [a.airspeed_mps for a in cfg.aircraft]
+        self._read_all([tuple(r) for r in self.fleet.sense().tolist()])
