@@ -25,8 +25,9 @@ from experiments.analysis.outputs import check_out, read_dataset, save_figure, s
 from experiments.runfile import reference_radius_m, saved_config  # noqa: E402
 
 MODELS = ("kinematic", "jsbsim")
-MODEL_LABELS = {"kinematic": "kinematic", "jsbsim": "6-DOF (JSBSim)"}
-MODEL_COLOURS = {"kinematic": "tab:blue", "jsbsim": "tab:orange"}
+# every model a sweep's plots can show (compare flies MODELS)
+MODEL_LABELS = {"kinematic": "kinematic", "jsbsim": "6-DOF (JSBSim)", "array6dof": "6-DOF (array twin)"}
+MODEL_COLOURS = {"kinematic": "tab:blue", "jsbsim": "tab:orange", "array6dof": "tab:green"}
 
 def _difference(a: dict, b: dict) -> dict:
     """b - a for each metric that is a number in either; None where one of them is missing."""

@@ -650,7 +650,7 @@ def plot_sweep(rows: list[dict], keys: list[str], metrics=("convergence_time_s",
         return None
     xs = sorted({r[x_key] for r in rows})
     span = (max(xs) - min(xs)) or 1.0
-    models = [m for m in ("kinematic", "jsbsim") if any(r.get("model") == m for r in rows)] or [None]
+    models = [m for m in MODEL_LABELS if any(r.get("model") == m for r in rows)] or [None]
     ncols = min(3, len(metrics))
     nrows = -(-len(metrics) // ncols)
     # constrained layout: it makes room for the legend and the annotations where tight_layout gave up
