@@ -24,7 +24,7 @@ jsbsim = pytest.importorskip("jsbsim")
 pytestmark = pytest.mark.xdist_group("array6dof")
 
 from fdm.array6dof.fleet import STATUS_DIVERGED, STATUS_GROUND_STRIKE, STATUS_OK, Fleet  # noqa: E402
-from tests.test_array6dof_forces import build_jsbsim  # noqa: E402
+from tests.test_array6dof_forces import aircraft_names, build_jsbsim  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1] / "aircraft"
 DT = 1.0 / 120.0
@@ -109,7 +109,7 @@ def errors(p: Pair):
     return pos, np.max(att, axis=0), vel, rpm
 
 
-@pytest.mark.parametrize("model", ["wing15", "wing15_zagi"])
+@pytest.mark.parametrize("model", aircraft_names(ROOT))
 def test_open_loop_manoeuvres_of_16_wings_for_30_s(model):
     p = Pair(model, 16, seed=11, h_lo=3000.0, h_hi=4500.0)
     worst = np.zeros(4)
@@ -159,8 +159,9 @@ def test_a_struck_wing_stops_and_the_others_fly_on():
     assert (pos[1:] <= 1.0).all() and (att[1:] <= 0.5).all() and (vel[1:] <= 0.1).all() and (rpm[1:] <= 20.0).all()
 
 
-def test_the_pack_over_60_s():
-    p = Pair("wing15", 4, seed=21, h_lo=5000.0, h_hi=6000.0)
+@pytest.mark.parametrize("model", aircraft_names(ROOT))
+def test_the_pack_over_60_s(model):
+    p = Pair(model, 4, seed=21, h_lo=5000.0, h_hi=6000.0)
     worst_soc = worst_v = 0.0
     for s in range(1, int(round(60.0 / DT)) + 1):
         p.run()
@@ -169,8 +170,11 @@ def test_the_pack_over_60_s():
             worst_soc = max(worst_soc, np.abs(p.jsb("electrical/battery/soc") - p.fleet["electrical/battery/soc"])[ok].max())
             worst_v = max(worst_v, np.abs(p.jsb("electrical/battery/voltage-v")
                                           - p.fleet["electrical/battery/voltage-v"])[ok].max())
-    assert (p.fleet.status == STATUS_OK).all()
-    drained = 1.0 - p.fleet["electrical/battery/soc"]
+    # open-loop sines spiral some airframes down 1.5 km within the minute (elsmall, heavy, zagi: one wing of
+    # four each); a struck wing is compared up to its strike, and most must fly the whole minute
+    ok = p.fleet.status == STATUS_OK
+    assert ok.sum() >= 3, p.fleet.status
+    drained = (1.0 - p.fleet["electrical/battery/soc"])[ok]
     assert (drained > 1e-3).all(), drained
     assert worst_soc <= 1e-6 and worst_v <= 1e-6, (worst_soc, worst_v)
 
