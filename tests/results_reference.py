@@ -12,7 +12,8 @@ measured, is in docs/testing.md).
     .venv/bin/python tests/results_reference.py --record a.json --models kinematic   # one model only
     .venv/bin/python tests/results_reference.py --spread a.json b.json   # the largest gap per quantity
 
-A change meant to move results re-records the file and says in its commit what moved and why.
+A change meant to move results re-records the file and says in its commit what moved and why. A config
+added later is recorded alone into the same file; ``recorded_on_runs`` then names the machine of those runs.
 """
 
 from __future__ import annotations

@@ -442,6 +442,112 @@ def guidance_kd(a) -> float | None:
     return float(kd) if isinstance(kd, (int, float)) and not isinstance(kd, bool) else None
 
 
+# --- missions (issue 33): the blocks as flown, the segment's along-track spread, the circle's re-forming ---
+
+MISSION_SEGMENT_SETTLE_S = 20.0  # the spread is taken after the first 20 s of the segment (issue 33)
+
+
+def mission_visits(m: dict, ids: list[int]) -> list[dict]:
+    """mission_blocks: the blocks in the order flown (by first entry), each {name, path_type, enter_s: {id: t},
+    exit_s: {id: t or None}} (a block visited again is a new entry; exit None: in it at the end of the run)."""
+    blocks = m["blocks"]
+    per = {a: [[0, 0.0, None]] for a in ids}
+    for tr in sorted(m["transitions"], key=lambda x: x["t_s"]):
+        v = per[tr["id"]]
+        v[-1][2] = tr["t_s"]
+        v.append([tr["to"], tr["t_s"], None])
+    merged: dict[tuple[int, int], dict] = {}
+    for a in ids:
+        seen: dict[int, int] = {}
+        for q, t_in, t_out in per[a]:
+            occ = seen.get(q, 0)
+            seen[q] = occ + 1
+            e = merged.setdefault((q, occ), {"name": blocks[q]["name"], "path_type": blocks[q]["path_type"],
+                                             "enter_s": {}, "exit_s": {}, "_block": q})
+            e["enter_s"][str(a)] = t_in
+            e["exit_s"][str(a)] = t_out
+    return sorted(merged.values(), key=lambda e: min(e["enter_s"].values()))
+
+
+def _desired_along(edges, offsets, ids) -> dict[int, float]:
+    """Each aircraft's desired along-track position relative to the first, from the edge offsets d_ij = s_i - s_j."""
+    pos = {ids[0]: 0.0}
+    for _ in ids:
+        for (i, j), d in zip(edges, offsets):
+            if i in pos and j not in pos:
+                pos[j] = pos[i] - d
+            elif j in pos and i not in pos:
+                pos[i] = pos[j] + d
+    return pos
+
+
+def mission_metrics(ds: xr.Dataset, max_radius_change_m: float) -> dict:
+    """The mission keys of summary.json (docs/missions.md): mission_blocks, segment_along_track_spread_max_m,
+    segment_entry_time_error_s, mission_return_arrival_s, mission_reform_s. From the true positions and phases."""
+    a = ds.attrs
+    m = json.loads(a["mission_json"])
+    ids = [int(v) for v in ds.aircraft.values]
+    t = ds.time.values
+    visits = mission_visits(m, ids)
+    block_log = ds.mission_block.values
+    out_visits, spreads, entry_err = [], [], {}
+    east, north = ds.east_m.values, ds.north_m.values
+    for v in visits:
+        q = v.pop("_block")
+        out_visits.append(v)
+        b = m["blocks"][q]
+        if "segment" not in b or len(v["enter_s"]) < len(ids):
+            continue
+        seg = b["segment"]
+        start, end = np.array(seg["start_en_m"]), np.array(seg["end_en_m"])
+        tau = (end - start) / np.hypot(*(end - start))
+        offs = b.get("along_track_offsets_m") or [0.0] * len(m["edges"])
+        desired = _desired_along([tuple(e) for e in m["edges"]], offs, ids)
+        d = np.array([desired.get(i, 0.0) for i in ids])
+        t0 = min(v["enter_s"].values())
+        t1 = min(x if x is not None else math.inf for x in v["exit_s"].values())
+        rows = (t >= t0 + MISSION_SEGMENT_SETTLE_S - 1e-9) & (t <= t1 + 1e-9) & np.all(block_log == q, axis=1)
+        along = (east - start[0]) * tau[0] + (north - start[1]) * tau[1] - d
+        if rows.any():
+            spreads.append(float(np.max(along[rows].max(axis=1) - along[rows].min(axis=1))))
+        # entry: each aircraft's entry time, advanced by its desired offset at its speed, against the fleet's mean
+        speed = np.array([float(np.nanmean(ds.groundspeed_mps.values[:, k])) for k in range(len(ids))])
+        x = np.array([v["enter_s"][str(i)] for i in ids]) + d / speed
+        if not entry_err:
+            entry_err = {str(i): float(x[k] - x.mean()) for k, i in enumerate(ids)}
+    out = {"mission_blocks": out_visits,
+           "segment_along_track_spread_max_m": max(spreads) if spreads else None,
+           "segment_entry_time_error_s": entry_err or None}
+    # the circle re-forming: the last circle-formation visit after a segment, from the first time every aircraft
+    # is back within max_radius_change_m of the circle to every edge within tolerance to the end of the visit
+    formation_of = {b["name"]: b["formation"] for b in m["blocks"]}
+    segs = [v for v in out_visits if v["path_type"] == "segment" and all(x is not None for x in v["exit_s"].values())]
+    seg_exit = min(segs[-1]["exit_s"].values()) if segs else None
+    back = [v for v in out_visits if seg_exit is not None and formation_of[v["name"]] == "circle"
+            and len(v["enter_s"]) == len(ids) and min(v["enter_s"].values()) >= seg_exit - 1e-9]
+    reform = arrive = None
+    if back:
+        v = back[-1]
+        t_in = max(v["enter_s"].values())
+        t_out = min(x if x is not None else math.inf for x in v["exit_s"].values())
+        ce, cn = curve_center_en_m(a)
+        near = np.all(np.abs(np.hypot(east - ce, north - cn) - float(a["reference_radius_m"])) <= max_radius_change_m, axis=1)
+        in_visit = (t >= t_in - 1e-9) & (t <= t_out + 1e-9)
+        idx = np.flatnonzero(in_visit & near)
+        if idx.size:
+            arrive = float(t[idx[0]])
+            ok = np.all(np.abs(ds.edge_error_rad.values) <= float(a["convergence_tol_rad"]), axis=1)
+            sel = np.flatnonzero(in_visit & (t >= arrive - 1e-9))
+            bad = sel[~ok[sel]]
+            if not bad.size:
+                reform = 0.0
+            elif bad[-1] < sel[-1]:
+                reform = float(t[bad[-1] + 1] - arrive)
+    out["mission_return_arrival_s"] = arrive
+    out["mission_reform_s"] = reform
+    return out
+
+
 def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float) -> dict:
     """The summary.json metrics (SI units) of a saved run.
 
@@ -523,6 +629,8 @@ def summarize(ds: xr.Dataset, max_radius_change_m: float, gain_m_per_rad: float)
     }
     out.update(json.loads(a.get("messages_json", "{}")))
     out.update(_holds_and_energy(ds, ids, after))
+    if "mission_json" in a:  # missions (issue 33)
+        out.update(mission_metrics(ds, max_radius_change_m))
     if "path_json" in a:  # the parametric field (issue 19)
         out["guidance_field"] = "parametric"
         out.update(parametric_metrics(ds))

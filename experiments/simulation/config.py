@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
 
 from autopilot.curves import CURVES
 from autopilot.paths import PATHS, PathCurve, build_path
@@ -523,6 +523,189 @@ class SensorsConfig(_Strict):
     altitude_noise_m: NonNegFloat = 0.3  # baro
     climb_rate_noise_mps: NonNegFloat = 0.15  # vertical speed (GPS/baro), used by the TECS
 
+# --- missions (issue 33): ordered blocks, each a path, a formation and exit conditions -------------------
+# Semantics and the on-board decisions: experiments/simulation/mission.py and docs/missions.md.
+
+class SegmentConfig(_Strict):
+    """A straight segment flown from start to end by the line's guidance vector field."""
+
+    type: Literal["segment"]
+    start_en_m: Vec2
+    end_en_m: Vec2
+    ke_per_m: PosFloat = 0.05  # the line field's gain on the signed cross-track distance (45 deg of approach at 20 m)
+
+    @model_validator(mode="after")
+    def _length(self):
+        if math.dist(self.start_en_m, self.end_en_m) < MIN_CURVE_SIZE_M:
+            raise ValueError(f"end_en_m: the segment is shorter than {MIN_CURVE_SIZE_M:g} m")
+        return self
+
+    @property
+    def length_m(self) -> float:
+        return math.dist(self.start_en_m, self.end_en_m)
+
+
+def _path_kind(v) -> str:
+    kind = v.get("type") if isinstance(v, dict) else getattr(v, "type", v)
+    if isinstance(v, dict) and ("start_en_m" in v or "end_en_m" in v):
+        kind = "segment"  # a misspelt type is then named as such, not as a curve's unknown keys
+    return "trajectory" if kind == "trajectory" else "segment" if kind == "segment" else "curve"
+
+
+class SyncCondition(_Strict):
+    tol_rad: PosFloat  # every configured neighbour's phase error within this ...
+    for_s: NonNegFloat  # ... continuously for this long (from the node's own table)
+    # each error low-pass filtered on board with this time constant first (0: raw): one GPS fix's noise alone
+    # is 0.5 m / R, 0.017 rad on the 30 m circle, and an error is the difference of two fixes
+    filter_s: NonNegFloat = 2.0
+    # the fleet's agreement: the block ends when the aircraft knows, from its neighbours' messages (flooded over the
+    # graph), that every aircraft has met its condition, at a common time: the earliest instant any aircraft knew
+    # it, plus margin_s (which must exceed the time the news takes to cross the graph)
+    fleet: bool = False
+    margin_s: PosFloat = 3.0
+
+
+class PointCondition(_Strict):
+    en_m: Vec2
+    within_m: PosFloat  # reached when the own navigation estimate is within this of the point
+
+
+class ExitConfig(_Strict):
+    """One exit condition of a block (exactly one kind), and the block it leads to (default: the block's next)."""
+
+    time_s: PosFloat | None = None  # time in the block
+    synchronised: SyncCondition | None = None
+    laps: PosFloat | None = None  # laps of the block's closed path, from the aircraft's own phase
+    point: PointCondition | None = None
+    battery_soc_below: Annotated[float, Field(gt=0.0, lt=1.0)] | None = None
+    next: str | None = None
+
+    @model_validator(mode="after")
+    def _one_kind(self):
+        given = [k for k in EXIT_KINDS if getattr(self, k) is not None]
+        if not given:
+            raise ValueError(f"condition: missing (give one of {', '.join(EXIT_KINDS)})")
+        if len(given) > 1:
+            raise ValueError(f"{given[1]}: one condition per exit (this one has {' and '.join(given)}: make two exits)")
+        return self
+
+    @property
+    def kind(self) -> str:
+        return next(k for k in EXIT_KINDS if getattr(self, k) is not None)
+
+
+EXIT_KINDS = ("time_s", "synchronised", "laps", "point", "battery_soc_below")
+
+
+class AlongTrackConfig(_Strict):
+    """Along-track coordination on a segment: V_sp = V (1 - sat(k sum_j (s_i - s_j - d_ij) / V))."""
+
+    offsets_m: list[Finite] | None = None  # desired s_i - s_j per formation.graph edge; None: all zero
+    gain_per_s: PosFloat = 0.1  # k: m/s of airspeed per metre of summed along-track error
+    speed_authority: Annotated[float, Field(gt=0.0, le=0.4)] = 0.15  # |V_sp / V - 1| at most this
+
+
+class BlockConfig(_Strict):
+    name: str = Field(min_length=1)
+    # the run's trajectory (default), another closed curve of the trajectory types, or a segment
+    path: Annotated[
+        typing.Union[Annotated[Literal["trajectory"], Tag("trajectory")], Annotated[SegmentConfig, Tag("segment")],
+                     Annotated[TrajectoryConfig, Tag("curve")]],
+        Discriminator(_path_kind)] = "trajectory"
+    formation: Literal["circle", "along_track", "none"] = "none"
+    along_track: AlongTrackConfig | None = None  # formation along_track only (None: its defaults)
+    exit: list[ExitConfig] = []
+    next: str | None = None
+
+    @property
+    def path_type(self) -> str:
+        return "circle" if self.path == "trajectory" else self.path.type
+
+
+class MissionConfig(_Strict):
+    blocks: list[BlockConfig] = Field(min_length=1)  # flown from the first
+
+
+def mission_checks(cfg) -> None:
+    """The mission against the rest of the config; ValueError with the field path (one line)."""
+    m = cfg.mission
+    names = [b.name for b in m.blocks]
+    for k, b in enumerate(m.blocks):
+        where = f"mission.blocks[{k}]"
+        if b.name in names[:k]:
+            raise ValueError(f"{where}.name: block {b.name!r} is named twice")
+    have = ", ".join(names)
+    area_c, area_r = cfg.area.center_en_m, cfg.area.radius_m
+    traj_circle = cfg.trajectory.type == "circle"
+    for k, b in enumerate(m.blocks):
+        where = f"mission.blocks[{k}]"
+        for field, target in [("next", b.next)] + [(f"exit[{q}].next", x.next) for q, x in enumerate(b.exit)]:
+            if target is not None and target not in names:
+                close = difflib.get_close_matches(target, names, n=1, cutoff=0.6)
+                hint = f" (did you mean {close[0]}?)" if close else ""
+                raise ValueError(f"{where}.{field}: unknown block {target!r}{hint}; have: {have}")
+        if not b.exit and k != len(m.blocks) - 1:
+            raise ValueError(f"{where}: block {b.name!r} has no way out (no exit condition; only the last block may"
+                             " hold to the end of the run)")
+        for q, x in enumerate(b.exit):
+            if x.next is None and b.next is None:
+                raise ValueError(f"{where}.exit[{q}]: block {b.name!r} has no way out ({x.kind} names no next block"
+                                 " and the block has no next)")
+        if b.next is not None and not b.exit:
+            raise ValueError(f"{where}.next: block {b.name!r} has no exit condition to leave by")
+        # the path inside the area (a disk: a segment is inside when both its ends are)
+        p = b.path
+        if p == "trajectory":
+            p = cfg.trajectory
+        if isinstance(p, SegmentConfig):
+            far = max(math.dist(p.start_en_m, area_c), math.dist(p.end_en_m, area_c))
+        else:
+            curve = p.curve()
+            xs, ys = curve.points(361)
+            far = float(max(math.hypot(x - area_c[0], y - area_c[1]) for x, y in zip(xs, ys)))
+        if far > area_r:
+            raise ValueError(f"{where}.path: reaches {far:.4g} m from the area's centre, outside the area"
+                             f" (area.radius_m {area_r:g})")
+        # the formation against the path, and what the aircraft can sense there
+        segment = isinstance(b.path, SegmentConfig)
+        if b.formation == "circle":
+            if b.path != "trajectory" and b.path != cfg.trajectory:
+                raise ValueError(f"{where}.path: formation circle flies the run's trajectory (path: trajectory)")
+            if not (cfg.formation.enabled and cfg.graph_edges):
+                raise ValueError(f"{where}.formation: circle needs formation.enabled and a formation.graph")
+        if b.formation == "along_track":
+            if not segment:
+                raise ValueError(f"{where}.formation: along_track needs a segment path")
+            if not cfg.graph_edges:
+                raise ValueError(f"{where}.formation: along_track needs a formation.graph (its edges)")
+            offs = b.along_track.offsets_m if b.along_track is not None else None
+            if offs is not None and len(offs) != len(cfg.graph_edges):
+                raise ValueError(f"{where}.along_track.offsets_m: has {len(offs)} entries, formation.graph.edges"
+                                 f" has {len(cfg.graph_edges)}")
+        elif b.along_track is not None:
+            raise ValueError(f"{where}.along_track: used by formation along_track only")
+        for q, x in enumerate(b.exit):
+            if x.synchronised is not None and b.formation != "circle":
+                raise ValueError(f"{where}.exit[{q}].synchronised: the aircraft senses its synchrony from the circle"
+                                 " formation's neighbour table: needs formation circle")
+            if x.laps is not None and segment:
+                raise ValueError(f"{where}.exit[{q}].laps: a segment has no laps")
+            if x.battery_soc_below is not None and "soc" not in VEHICLES[cfg.model].log_vars:
+                raise ValueError(f"{where}.exit[{q}].battery_soc_below: model {cfg.model} has no battery to sense")
+    if cfg.formation.mode != "distributed":
+        raise ValueError("mission: needs formation.mode distributed (each aircraft decides its block on board)")
+    if cfg.guidance.field != "implicit" or cfg.formation.law != "paper" or cfg.guidance_phi != "paper":
+        raise ValueError("mission: flies guidance.field implicit, formation.law paper and guidance.phi paper only")
+    if not traj_circle:
+        raise ValueError("mission: the run's trajectory (the formation circle) must be a circle")
+    if cfg.faults:
+        raise ValueError("mission: faults are not flown with a mission yet")
+    if cfg.sensors.navigation != "gps":
+        raise ValueError("mission: needs sensors.navigation gps (the decisions are the aircraft's own)")
+
+
+# --- end of missions -------------------------------------------------------------------------------------
+
 MAX_AIRSPEED_MPS = 100.0  # sanity bounds (issue 23): errors beyond them, warnings near them
 MIN_CURVE_SIZE_M = 1.0
 MIN_SEPARATION_M = 1.0
@@ -552,6 +735,7 @@ class Config(_Strict):
     gps: GpsConfig = GpsConfig()
     faults: list[FaultConfig] = []
     aircraft: list[AircraftConfig] = Field(min_length=1)
+    mission: MissionConfig | None = None  # ordered blocks (issue 33, docs/missions.md); None: one path, flown forever
 
     @model_validator(mode="after")
     def _cross_checks(self):
@@ -647,6 +831,12 @@ class Config(_Strict):
                     raise ValueError(f"formation.paparazzi.registrations[{k}].aircraft: aircraft id {r.aircraft} is not in aircraft")
         if self.guidance_phi == "paparazzi" and not circle:
             raise ValueError("guidance.phi: paparazzi is the module's ellipse with a = b: a circle trajectory only")
+        return self
+
+    @model_validator(mode="after")
+    def _mission(self):
+        if self.mission is not None:
+            mission_checks(self)
         return self
 
     @property
@@ -880,4 +1070,7 @@ def load_config(path, overrides=()) -> Config:
 
 
 def config_to_yaml(cfg: Config) -> str:
-    return yaml.dump(cfg.model_dump(mode="json"), Dumper=_YAML_DUMPER, sort_keys=False)
+    data = cfg.model_dump(mode="json")
+    if data.get("mission") is None:  # a run without a mission dumps (and hashes) as it did before missions
+        data.pop("mission", None)
+    return yaml.dump(data, Dumper=_YAML_DUMPER, sort_keys=False)

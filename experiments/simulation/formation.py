@@ -222,6 +222,8 @@ class DistributedFormation:
         self.away = np.zeros(n, dtype=bool)
         self.gps_ok = np.ones(n, dtype=bool)
         self.used = np.zeros(n, dtype=np.int32)
+        self.paused = np.zeros(n, dtype=bool)  # a mission block without the circle formation: the node's task sleeps
+        self.mission = None  # experiments.simulation.mission.Mission: takes its own messages from the radio
         self._holds: dict[int, tuple[float, float, float]] = {}
         self._events = self._schedule(cfg)
         self.virtual = None  # the guidance's VirtualCoordinates (parametric field), set by the runner
@@ -313,6 +315,9 @@ class DistributedFormation:
                 self.nodes[self.index[reg.ac_id]].register(reg)
         if self.radio.due(tick):
             for msg in self.radio.deliver(tick):
+                if self.mission is not None and self.mission.takes(msg):
+                    self.mission.receive(msg, t)
+                    continue
                 self.nodes[self.index[msg.dst]].receive(msg, t)
         # most ticks end here: no task is due before the clock's soonest (a 2 Hz task at 60 Hz fires one tick in 30)
         if not self._enabled or tick < self.engage_tick or tick < self.clock.soonest:
@@ -320,7 +325,7 @@ class DistributedFormation:
         gps, R = self.gps, self._R
         for k in self.clock.due(tick).tolist():
             node = self.nodes[k]
-            if self.away[k]:
+            if self.away[k] or self.paused[k]:
                 self.used[k] = 0
                 continue
             if not math.isfinite(gps.east_m[k]):

@@ -65,6 +65,7 @@ class Guidance:
         ke_p = cfg.guidance.ellipse_ke
         self.ellipse_ke = cfg.guidance.ke * cfg.trajectory.reference_radius_m**2 if ke_p is None else ke_p
         self.parametric = cfg.guidance.field == "parametric"
+        self.mission = None  # experiments.simulation.mission.Mission (set by the runner): each aircraft's block
         self.virtual = None
         self.log_vars: dict = {}
         self.alt_sp_m = np.array([a.alt_m for a in cfg.aircraft])  # the runner's altitude setpoints (in place)
@@ -125,6 +126,9 @@ class Guidance:
         if self.parametric:
             return self._parametric_bank(tick, st, formation, last_bank_cmd_rad)
         e, n, ve, vn = self.navigator.estimate(tick * self.dt_s, last_bank_cmd_rad, st)
+        if self.mission is not None:  # each aircraft's own block first, then the bank of the path it flies
+            self.mission.decide(tick, tick * self.dt_s, e, n, ve, vn, formation, self, formation._send)
+            return self.mission.bank(e, n, ve, vn, formation, self.params)
         if self.per_aircraft_circle:
             if self.phi == "paparazzi":
                 return paparazzi_circle_bank(formation.target_e, formation.target_n, formation.target_r, e, n, ve, vn,

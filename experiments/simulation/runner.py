@@ -22,6 +22,7 @@ from experiments.runfile import INTERRUPTED, OK, Status, Termination
 from experiments.simulation.config import Config, config_to_yaml
 from experiments.simulation.formation import build_consensus, build_formation, faults_json
 from experiments.simulation.guidance import Guidance
+from experiments.simulation.mission import Mission
 from experiments.simulation.provenance import provenance_attrs
 from experiments.simulation.recorder import Recorder
 from experiments.simulation.sensing import build_gps, build_navigator, needs_gps
@@ -83,8 +84,15 @@ def build_run(cfg: Config, observers=()) -> Run:
     is_guidance[schedule(1.0 / cfg.guidance.rate_hz, cfg.step_s, n_steps)] = True
     guidance = Guidance(cfg, curve, build_navigator(cfg, gps))
     formation.virtual = guidance.virtual  # parametric field: the on-board w the formation sends (None otherwise)
+    mission = None
+    if cfg.mission is not None:  # each aircraft's flight plan, on board (experiments.simulation.mission)
+        mission = Mission(cfg)
+        guidance.mission = formation.mission = mission
+        if "soc" in VEHICLES[cfg.model].log_vars:
+            mission.soc = lambda: vehicles.extras()["soc"]  # the aircraft's own battery monitor
+        mission.start(formation, guidance)
     recorder = Recorder(n_steps // log_every + 1, vehicles.n, len(consensus.tail),
-                        {**VEHICLES[cfg.model].log_vars, **guidance.log_vars},
+                        {**VEHICLES[cfg.model].log_vars, **guidance.log_vars, **(mission.log_vars if mission else {})},
                         guidance.phase_source(curve), consensus.edge_errors, cfg.trajectory.reference_radius_m,
                         cfg.step_s, observers)
     return Run(cfg, vehicles, consensus, gps, formation, guidance, recorder,
@@ -117,6 +125,8 @@ def fly(run: Run, bar) -> Termination:
             extras = vehicles.extras()
             if guidance.log_vars:
                 extras = {**extras, **guidance.extras()}
+            if guidance.mission is not None:
+                extras = {**extras, **guidance.mission.extras()}
             recorder.record(st, bank_cmd, formation, k, extras)
             failure = _stopped(run, k, st)
             if failure is not None:
@@ -156,6 +166,7 @@ def run_attrs(run: Run, termination: Termination, config_yaml: str | None) -> di
         "guidance_phi": cfg.guidance_phi,
         "guidance_field": cfg.guidance.field,
         **({"path_json": json.dumps(run.guidance.path.params())} if run.guidance.parametric else {}),
+        **({"mission_json": run.guidance.mission.to_json()} if run.guidance.mission is not None else {}),
         "faults_json": faults_json(cfg),
         "messages_json": json.dumps(run.formation.message_summary()),
         "staleness_json": json.dumps(run.formation.staleness()),

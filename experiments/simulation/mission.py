@@ -1,0 +1,338 @@
+"""Missions (issue 33): ordered blocks, each a path, a formation and exit conditions, decided on board.
+
+Owns each aircraft's flight plan as its autopilot would run it: the block it flies, when it leaves it and
+for which block, and the along-track coordination on a segment. Every decision of aircraft k is made from
+what aircraft k has: its own navigation estimate (its dead-reckoned GPS), its own GPS fix, its own battery
+reading, its own formation node's neighbour table (the circle formation's phases, as the radio delivered
+them) and its own mission inbox (its neighbours' along-track messages, over the same radio, with its
+losses and delays). Nothing here reads another aircraft's true state.
+
+Blocks (config ``mission.blocks``, ``experiments.simulation.config.MissionConfig``):
+- path ``trajectory`` (the run's circle) with formation ``circle``: the paper's consensus as without a
+  mission; another closed curve, flown by its field; or a ``segment``, flown by the line's field
+  (``Line``: phi the signed cross-track distance, gradient its normal, no curvature).
+- formation ``circle`` runs the aircraft's node (its periodic task and THETA messages); in any other block
+  the node's task is paused (its neighbours' rows of it go stale after formation.timeout_s, as for an
+  aircraft that falls silent) and the guidance flies the nominal path.
+- formation ``along_track`` (segment): each aircraft sends its along-track coordinate s (metres from the
+  segment's start, from its navigation estimate) and its rate every formation.period_s to its graph
+  neighbours; its airspeed setpoint is V (1 - sat(k sum_j (s_i - s_j - d_ij) / V)) over the rows heard within
+  formation.timeout_s from aircraft in the same block, each advanced by its age at the rate it sent.
+- exits, checked at each of the aircraft's guidance ticks, the first that holds wins: ``time_s`` in the
+  block, ``synchronised`` (every configured neighbour fresh in the node's table and every phase error,
+  advanced to now as the node advances them, within tol_rad, continuously for for_s), ``laps`` of the
+  block's closed path (the aircraft's own phase, travelled in its direction), ``point`` (the navigation
+  estimate within within_m of it), ``battery_soc_below`` (its own battery). ``synchronised`` with ``fleet``: the
+  fleet's agreement, flooded over the graph in mission messages (the ids known ready, the earliest time anyone
+  knew them all ready); the block ends on every aircraft at that time plus margin_s.
+Leaving together: a circle block that exits on reaching the segment's start (the circle's tangent point)
+sends each aircraft onto the segment when its own phase brings it there: the circle's phase offsets
+become the entry times and the along-track offsets.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from autopilot.curves import Circle, CurveEval
+from autopilot.gvf import GVFParams, gvf_bank_on
+from experiments.simulation.config import Config, SegmentConfig
+from fdm.earth import wrap_pi
+
+MISSION_VARS = {"mission_block": ("1", "index of the mission block the aircraft flies (mission.blocks order)")}
+
+
+class Line:
+    """The segment's line as an implicit curve for autopilot.gvf: phi = n . (p - A) with n the left normal of
+    the direction of travel tau, so that the field's s E n (s = +1) is tau; no curvature."""
+
+    def __init__(self, seg: SegmentConfig) -> None:
+        self.start = np.array(seg.start_en_m, dtype=float)
+        self.end = np.array(seg.end_en_m, dtype=float)
+        d = self.end - self.start
+        self.length_m = float(np.hypot(*d))
+        self.tau = d / self.length_m
+        self.normal = np.array([-self.tau[1], self.tau[0]])
+        self.ke_per_m = seg.ke_per_m
+
+    def evaluate(self, east_m, north_m, scale_m=0.0) -> CurveEval:
+        phi = (np.asarray(east_m) - self.start[0]) * self.normal[0] + (np.asarray(north_m) - self.start[1]) * self.normal[1]
+        return CurveEval(phi - scale_m, self.normal[0], self.normal[1], 0.0, 0.0, 0.0)
+
+    def along_m(self, east_m, north_m):
+        return (np.asarray(east_m) - self.start[0]) * self.tau[0] + (np.asarray(north_m) - self.start[1]) * self.tau[1]
+
+    def params(self) -> dict:
+        return {"type": "segment", "start_en_m": self.start.tolist(), "end_en_m": self.end.tolist(),
+                "length_m": self.length_m}
+
+
+@dataclass(frozen=True, slots=True)
+class MissionMessage:
+    """An along-track report on the air: "in block `block`, my s was along_m at stamp_s, moving at rate_mps"."""
+
+    src: int
+    dst: int
+    stamp_s: float
+    block: int
+    along_m: float
+    rate_mps: float
+    ready: tuple[int, ...] = ()  # the aircraft it knows have met their condition in this block (fleet agreement)
+    all_ready_s: float = math.inf  # the earliest GPS time it knows that every aircraft had
+    kind: str = "mission"
+
+
+@dataclass
+class _Row:
+    block: int
+    along_m: float
+    rate_mps: float
+    stamp_s: float
+    received_s: float
+
+
+class Block:
+    """A mission block as the aircraft fly it: its path's guidance, its formation, its exits by index."""
+
+    def __init__(self, cfg: Config, bc, index: dict[str, int]) -> None:
+        self.name = bc.name
+        self.formation = bc.formation
+        self.path_type = bc.path_type
+        self.line = self.curve = None
+        self.trajectory = bc.path == "trajectory" or bc.path == cfg.trajectory  # the formation's circle
+        if isinstance(bc.path, SegmentConfig):
+            self.line = Line(bc.path)
+            self.direction = 1
+        else:
+            tr = cfg.trajectory if self.trajectory else bc.path
+            self.curve = tr.curve()
+            self.direction = tr.direction_sign
+        self.exits = [(x, index[x.next if x.next is not None else bc.next]) for x in bc.exit]
+        self.agreement = any(x.synchronised is not None and x.synchronised.fleet for x in bc.exit)
+        at = bc.along_track
+        self.gain_per_s = at.gain_per_s if at is not None else 0.1
+        self.speed_authority = at.speed_authority if at is not None else 0.15
+        offs = (at.offsets_m if at is not None else None) or [0.0] * len(cfg.graph_edges)
+        self.edge_offsets = [float(d) for d in offs]
+        self.offsets = {a: {} for a in cfg.ids}  # along-track d_ij = desired s_i - s_j, from i's side
+        for (i, j), d in zip(cfg.graph_edges, offs):
+            self.offsets[i][j] = float(d)
+            self.offsets[j][i] = -float(d)
+
+    def describe(self) -> dict:
+        out = {"name": self.name, "path_type": self.path_type, "formation": self.formation,
+               "exits": [{"kind": x.kind, "value": json.loads(x.model_dump_json())[x.kind], "next": nxt}
+                         for x, nxt in self.exits]}
+        if self.line is not None:
+            out["segment"] = self.line.params()
+        if self.formation == "along_track":
+            out["along_track_offsets_m"] = self.edge_offsets
+        return out
+
+
+class AircraftPlan:
+    """One aircraft's flight plan state: its block, since when, its condition timers, its along-track inbox."""
+
+    def __init__(self, k: int, aircraft_id: int, v0_mps: float) -> None:
+        self.k, self.id, self.v0 = k, aircraft_id, v0_mps
+        self.block = 0
+        self.enter_s = 0.0
+        self.sync_since: float | None = None
+        self.sync_filter: dict[int, float] | None = None  # the filtered phase error of each neighbour
+        self.sync_filter_s = 0.0
+        self.lap_rad = 0.0
+        self.last_phase: float | None = None
+        self.inbox: dict[int, _Row] = {}
+        self.ready: set[int] = set()
+        self.all_ready_s = math.inf
+        self.next_send_s = -math.inf
+
+
+class Mission:
+    """The fleet's flight plans, wired to the guidance (paths, airspeed setpoints), the formation (its nodes'
+    tables, pausing their tasks) and the radio. ``decide`` runs at each guidance tick, before the guidance."""
+
+    def __init__(self, cfg: Config) -> None:
+        mc = cfg.mission
+        index = {b.name: q for q, b in enumerate(mc.blocks)}
+        self.blocks = [Block(cfg, b, index) for b in mc.blocks]
+        self.ids = cfg.ids
+        self.index = {a: k for k, a in enumerate(self.ids)}
+        self.plans = [AircraftPlan(k, a.id, a.airspeed_mps) for k, a in enumerate(cfg.aircraft)]
+        self.block_of = np.zeros(len(self.ids))  # logged (float: the recorder's table)
+        self.transitions: list[dict] = []
+        self.period_s = cfg.formation.period_s
+        self.timeout_s = cfg.formation.timeout_s
+        self.kd = cfg.guidance.kd
+        self.max_bank_rad = math.radians(cfg.guidance.max_bank_deg)
+        self.ke = cfg.guidance.ke
+        self.engage_s = cfg.formation.engage_s
+        self.r_ref = cfg.trajectory.reference_radius_m  # the nominal circle an aircraft out of the formation flies
+        self.soc = None  # callable -> array of each aircraft's own battery state of charge (set by the runner)
+        self.log_vars = MISSION_VARS
+        self._edges = [list(e) for e in cfg.graph_edges]
+        self.neighbours = {a: sorted({j for e in cfg.graph_edges if a in e for j in e if j != a}) for a in self.ids}
+
+    def start(self, formation, guidance) -> None:
+        """Every aircraft in the first block at t = 0 (its node paused unless the block flies the circle)."""
+        for plan in self.plans:
+            formation.paused[plan.k] = self.blocks[0].formation != "circle"
+
+    # --- the radio: along-track reports go to the mission's inbox, everything else to the node ---
+    @staticmethod
+    def takes(msg) -> bool:
+        return isinstance(msg, MissionMessage)
+
+    def receive(self, msg: MissionMessage, now_s: float) -> None:
+        plan = self.plans[self.index[msg.dst]]
+        if msg.block == plan.block:  # the fleet's agreement: what the sender knows, merged into what we know
+            plan.ready.update(msg.ready)
+            plan.all_ready_s = min(plan.all_ready_s, msg.all_ready_s)
+        row = plan.inbox.get(msg.src)
+        if row is not None and msg.stamp_s < row.stamp_s:
+            return  # reordered: older than what it holds
+        plan.inbox[msg.src] = _Row(msg.block, msg.along_m, msg.rate_mps, msg.stamp_s, now_s)
+
+    # --- conditions, from the aircraft's own data ---
+    def _synchronised(self, plan: AircraftPlan, now_s: float, formation, gps, cond) -> bool:
+        """Every configured neighbour heard within the timeout, and every phase error of the node's table (its
+        own fix and the neighbour's phase advanced to now, as the node advances them), low-pass filtered with
+        time constant filter_s, within tol_rad. A neighbour not heard clears the filter."""
+        k = plan.k
+        node = formation.nodes[k]
+        if not node.table or now_s < self.engage_s or not math.isfinite(gps.east_m[k]):
+            plan.sync_filter = None
+            return False
+        if len(node.fresh(now_s)) < len(node.table):
+            plan.sync_filter = None
+            return False  # a configured neighbour not heard within the timeout: not known to be in step
+        e, n, ft = float(gps.east_m[k]), float(gps.north_m[k]), float(gps.fix_time_s[k])
+        theta_i = node.phase_of(e, n) + node.phase_rate_of(e, n, float(gps.vel_e_mps[k]), float(gps.vel_n_mps[k])) * (now_s - ft)
+        errs = {j: float(wrap_pi(theta_i - row.theta_rad - row.rate_radps * (now_s - row.stamp_s) - row.offset_rad))
+                for j, row in node.table.items()}
+        f = plan.sync_filter
+        if f is None or set(f) != set(errs) or cond.filter_s <= 0.0:
+            f = errs
+        else:
+            a = -math.expm1(-(now_s - plan.sync_filter_s) / cond.filter_s)
+            f = {j: f[j] + a * (x - f[j]) for j, x in errs.items()}
+        plan.sync_filter, plan.sync_filter_s = f, now_s
+        return all(abs(x) <= cond.tol_rad for x in f.values())
+
+    def _holds(self, x, plan: AircraftPlan, block: Block, now_s: float, e: float, n: float, formation, gps) -> bool:
+        kind = x.kind
+        if kind == "time_s":
+            return now_s - plan.enter_s >= x.time_s - 1e-9
+        if kind == "point":
+            return math.hypot(e - x.point.en_m[0], n - x.point.en_m[1]) <= x.point.within_m
+        if kind == "laps":
+            return plan.lap_rad >= 2.0 * math.pi * x.laps
+        if kind == "battery_soc_below":
+            return self.soc is not None and float(self.soc()[plan.k]) < x.battery_soc_below
+        # synchronised: continuously for for_s
+        c = x.synchronised
+        own = False
+        if self._synchronised(plan, now_s, formation, gps, c):
+            if plan.sync_since is None:
+                plan.sync_since = now_s
+            own = now_s - plan.sync_since >= c.for_s - 1e-9
+        else:
+            plan.sync_since = None
+        if not c.fleet:
+            return own
+        if own:  # sticky: once met, the aircraft counts itself ready for the rest of the block
+            plan.ready.add(plan.id)
+        if len(plan.ready) == len(self.ids):
+            plan.all_ready_s = min(plan.all_ready_s, now_s)
+        return now_s >= plan.all_ready_s + c.margin_s - 1e-9
+
+    def _enter(self, plan: AircraftPlan, to: int, now_s: float, reason: str, formation, guidance) -> None:
+        k = plan.k
+        self.transitions.append({"id": plan.id, "t_s": round(now_s, 9), "from": plan.block, "to": to, "reason": reason})
+        plan.block, plan.enter_s = to, now_s
+        plan.sync_since, plan.lap_rad, plan.last_phase, plan.sync_filter = None, 0.0, None, None
+        plan.next_send_s = -math.inf
+        plan.ready, plan.all_ready_s = set(), math.inf
+        self.block_of[k] = to
+        b = self.blocks[to]
+        if b.formation == "circle":
+            formation.paused[k] = False
+        else:  # the node falls silent; the circle it would fly is the nominal one
+            formation.paused[k] = True
+            formation.u_r[k] = 0.0
+            formation.target_r[k] = self.r_ref
+        guidance.airspeed_sp_mps[k] = plan.v0
+
+    def decide(self, tick: int, now_s: float, e, n, ve, vn, formation, guidance, radio_send) -> None:
+        """Each aircraft's exits (its own state and inbox), then its along-track task; in aircraft order."""
+        gps = guidance.navigator.gps
+        for plan in self.plans:
+            k = plan.k
+            ek, nk = float(e[k]), float(n[k])
+            block = self.blocks[plan.block]
+            if block.curve is not None:  # laps: the own phase travelled in the direction of the path
+                phase = float(block.curve.phase_rad(ek, nk))
+                if plan.last_phase is not None:
+                    plan.lap_rad += -block.direction * float(wrap_pi(phase - plan.last_phase))
+                plan.last_phase = phase
+            for x, to in block.exits:
+                if self._holds(x, plan, block, now_s, ek, nk, formation, gps):
+                    self._enter(plan, to, now_s, x.kind, formation, guidance)
+                    break
+            block = self.blocks[plan.block]
+            if block.formation == "along_track":
+                self._along_track(plan, block, tick, now_s, ek, nk, float(ve[k]), float(vn[k]), guidance, radio_send)
+            elif block.agreement and now_s >= plan.next_send_s:  # what it knows of the fleet's readiness
+                plan.next_send_s = now_s + self.period_s - 1e-9
+                radio_send([MissionMessage(plan.id, j, now_s, plan.block, math.nan, 0.0, tuple(sorted(plan.ready)),
+                                           plan.all_ready_s) for j in self.neighbours[plan.id]], tick)
+
+    def _along_track(self, plan, block: Block, tick, now_s, e, n, ve, vn, guidance, radio_send) -> None:
+        s_i = float(block.line.along_m(e, n))
+        rate_i = ve * block.line.tau[0] + vn * block.line.tau[1]
+        if now_s >= plan.next_send_s:
+            plan.next_send_s = now_s + self.period_s - 1e-9
+            radio_send([MissionMessage(plan.id, j, now_s, plan.block, s_i, rate_i, tuple(sorted(plan.ready)),
+                                       plan.all_ready_s) for j in self.neighbours[plan.id]], tick)
+        err = 0.0
+        for j, d in block.offsets[plan.id].items():
+            row = plan.inbox.get(j)
+            if row is None or row.block != plan.block or now_s - row.received_s > self.timeout_s:
+                continue
+            err += s_i - (row.along_m + row.rate_mps * (now_s - row.stamp_s)) - d
+        c = max(-block.speed_authority, min(block.speed_authority, block.gain_per_s * err / plan.v0))
+        guidance.airspeed_sp_mps[plan.k] = plan.v0 * (1.0 - c)
+
+    # --- guidance: the bank of every aircraft not flying the formation circle ---
+    def bank(self, e, n, ve, vn, formation, params: GVFParams):
+        """The bank of each aircraft on the path of its block: the formation's circle (its node's R + u_r) on the
+        run's trajectory, the line's field on a segment, another curve's field."""
+        bank = np.zeros(len(e))
+        for q, b in enumerate(self.blocks):
+            if b.trajectory:
+                ks = np.flatnonzero(self.block_of == q)
+                if ks.size:
+                    target = Circle((formation.target_e[ks], formation.target_n[ks]), formation.target_r[ks])
+                    bank[ks] = gvf_bank_on(target, e[ks], n[ks], 0.0, ve[ks], vn[ks], params)
+                continue
+            ks = np.flatnonzero(self.block_of == q)
+            if not ks.size:
+                continue
+            if b.line is not None:
+                p = GVFParams(ke=b.line.ke_per_m, kd=self.kd, max_bank_rad=self.max_bank_rad, direction=1)
+                bank[ks] = gvf_bank_on(b.line, e[ks], n[ks], 0.0, ve[ks], vn[ks], p)
+            else:
+                p = GVFParams(ke=self.ke, kd=self.kd, max_bank_rad=self.max_bank_rad, direction=b.direction)
+                bank[ks] = gvf_bank_on(b.curve, e[ks], n[ks], 0.0, ve[ks], vn[ks], p)
+        return bank
+
+    def extras(self) -> dict:
+        return {"mission_block": self.block_of}
+
+    def to_json(self) -> str:
+        return json.dumps({"blocks": [b.describe() for b in self.blocks], "transitions": self.transitions,
+                           "edges": self._edges})
