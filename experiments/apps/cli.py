@@ -147,6 +147,21 @@ def _study_parsers(sub) -> None:
     fmt.add_argument("--acmi", dest="format", action="store_const", const="acmi", help="--format acmi: RUN_DIR/<name>.acmi")
     fmt.add_argument("--kml", dest="format", action="store_const", const="kml", help="--format kml: RUN_DIR/<name>.kml")
     ex.add_argument("--output", type=Path, default=None, help="file to write instead of the default")
+    _flightlog_parsers(sub)
+
+
+def _flightlog_parsers(sub) -> None:
+    """flightlog import / compare: Paparazzi telemetry of real GVF flights (docs/flight-logs.md)."""
+    fl = sub.add_parser("flightlog", help="Paparazzi telemetry of a GVF flight: import, or compare with the models")
+    fls = fl.add_subparsers(dest="flightlog_command", required=True, parser_class=_Parser)
+    imp = fls.add_parser("import", help="the log as DIR/flightlog.nc (SI, local ENU, by flight-plan block)")
+    cmpl = fls.add_parser("compare", help="identify, replay and re-fly every GVF block; DIR/report.json, report.md, figures")
+    for q in (imp, cmpl):
+        q.add_argument("log", type=Path, help="Paparazzi telemetry export (tab-separated MESSAGE:field columns)")
+        q.add_argument("--out", type=Path, required=True, help="output folder")
+        q.add_argument("--overwrite", action="store_true", help="replace the flight-log output already in --out")
+    cmpl.add_argument("--no-6dof", dest="six_dof", action="store_false", help="the kinematic model only")
+    cmpl.add_argument("--bootstrap", type=int, default=200, metavar="N", help="bootstrap resamples (default 200)")
 
 
 def _version() -> str:
@@ -473,8 +488,14 @@ def cmd_replay(args) -> int:
     return EXIT_OK
 
 
+def cmd_flightlog(args) -> int:
+    from experiments.flightlog.cli import run_flightlog
+
+    return run_flightlog(args)
+
+
 _STUDY_COMMANDS = {"compare": cmd_compare, "sweep": cmd_sweep, "stats": cmd_stats, "plot": cmd_plot,
-                   "export": cmd_export, "replay": cmd_replay}
+                   "export": cmd_export, "replay": cmd_replay, "flightlog": cmd_flightlog}
 
 
 def main(argv=None) -> int:
