@@ -1,28 +1,23 @@
 """The autopilot of every wing of a run in one call per control tick: ``autopilot.loops`` over the fleet.
 
-Owns the fleet form of ``Autopilot`` (bank loop with rate damping and the yaw damper's washout, the
-pitch loop on the travel the aileron leaves, the classic altitude and airspeed loops or the TECS, the
-integrators' anti-windup and clamps, the first call's filter initialisation) and of ``mix_elevons``.
-The designed gains of each wing become arrays, one element per wing. Works on sensed values only
-(``FleetSense``: what ``autopilot.sensors.AttitudeSensors`` hands out).
+Owns the fleet form of ``Autopilot``: the designed gains of each wing as one row of constants, the loops'
+state as one row per wing, and the calls of the compiled loop code (``autopilot.kernels``, the one array
+implementation of the loops and of ``mix_elevons``). Works on sensed values only (``FleetSense``: what
+``autopilot.sensors.AttitudeSensors`` hands out), or on the truth and this tick's noise draws
+(``sense_update``: the sensors' arithmetic in the same compiled call).
 
-Every result equals, bit for bit, what one ``Autopilot`` per wing returns for the same inputs: the
-same float64 operations in the same order, element by element. Three details keep it so: a clamp is
-two selects (``lo if x < lo else hi if x > hi else x``, whose NaN and signed-zero behaviour np.clip
-does not share), ``min``/``max`` are selects in Python's argument order, and the cosine and sine of
-the bank come from ``math`` (NumPy's vectorised float64 trigonometry may differ by an ulp).
+Every result equals, bit for bit, what one ``Autopilot`` per wing returns for the same inputs
+(autopilot/kernels.py says how; tests/test_fleet_autopilot.py checks it against autopilot/loops.py).
 
-Two backends with the same arrays in and out: ``numpy`` (array operations: a fixed cost of some 50
-NumPy calls a tick, then a fraction of a microsecond per wing) and ``scalar`` (the loops inlined into one
-plain-float pass over the wings, a few microseconds per wing); ``auto`` takes the scalar pass below
-``SCALAR_BELOW`` wings, where NumPy's per-call overhead costs more than it saves. ``update_rows`` is
-the scalar pass on plain floats in and out (no array conversions), for the smallest fleets, whose
-whole tick can stay in plain floats (``AttitudeSensors.sense_rows``, ``WingFleet.fly_rows``).
+Two forms of the same call: ``update`` (arrays in, ``FleetCommand`` out) and ``update_rows`` (plain-float
+rows in and out, for callers that hold rows: ``AttitudeSensors.sense_rows``, ``WingFleet.fly_rows``).
+``backend`` is kept for the callers that pick their I/O form by it: ``scalar`` (the default below
+``SCALAR_BELOW`` wings) says the vehicle's tick is cheaper in plain floats around the call, ``numpy`` in
+arrays; the loops themselves run in the same compiled code either way.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -31,11 +26,11 @@ import numpy as np
 from autopilot.loops import TECS, Autopilot, Gains
 from fdm.earth import G0_MPS2
 
+# autopilot.kernels (numba, its compiled code from the on-disk cache) is imported on first use: every run
+# imports this module (autopilot.sensors does), only the 6-DOF models fly the loops
 
-
-# below this many wings the plain-float pass is cheaper than the array operations: measured by
-# bench/bench_fleet_autopilot.py, the array API's numpy backend passes the scalar one between 48 and 64
-# wings (TECS; NumPy's fixed cost per tick is some 50 ufunc calls)
+# below this many wings a vehicle keeps its tick in plain floats around the compiled loops (the array
+# conversions' fixed cost loses on a few wings; bench/bench_fleet_autopilot.py)
 SCALAR_BELOW = 56
 
 
@@ -74,27 +69,19 @@ class FleetCommand:
     elevon_right: np.ndarray
 
 
-def _clamp(x, lo, hi):
-    """``loops.clamp`` elementwise: lo if x < lo else hi if x > hi else x (NaN passes, -0.0 stays)."""
-    return np.where(x < lo, lo, np.where(x > hi, hi, x))
-
-
 def mix_elevons_fleet(elevator, aileron) -> tuple[np.ndarray, np.ndarray]:
-    """``loops.mix_elevons`` elementwise: left = e - a, right = e + a, the aileron first."""
-    aileron = _clamp(np.asarray(aileron, dtype=float), -1.0, 1.0)
-    room = 1.0 - np.abs(aileron)
-    elevator = _clamp(np.asarray(elevator, dtype=float), -room, room)
-    return elevator - aileron, elevator + aileron
+    """``loops.mix_elevons`` elementwise: left = e - a, right = e + a, the aileron first (compiled)."""
+    from autopilot.kernels import mix_elevons_fleet as mix
+
+    return mix(elevator, aileron)
 
 
-def _pi(ff, e, kp, ki, lo, hi, i, dt):
-    """``loops.PI.update`` elementwise -> (clamped output, new integral)."""
-    fk = ff + kp * e
-    u = fk + i
-    go = ((lo < u) & (u < hi)) | ((u >= hi) & (e < 0.0)) | ((u <= lo) & (e > 0.0))
-    i = np.where(go, i + ki * e * dt, i)
-    u = np.where(go, fk + i, u)
-    return _clamp(u, lo, hi), i
+def _vec(x, n: int) -> np.ndarray:
+    """x as a contiguous float64 array of n (a scalar broadcast)."""
+    a = np.asarray(x, dtype=np.float64)
+    if a.shape != (n,):
+        a = np.broadcast_to(a, (n,))
+    return np.ascontiguousarray(a)
 
 
 class FleetAutopilot:
@@ -122,31 +109,19 @@ class FleetAutopilot:
             raise ValueError(f"backend: auto, numpy or scalar, got {backend!r}")
         self.backend = ("scalar" if n < SCALAR_BELOW else "numpy") if backend == "auto" else backend
         self.gains, self.max_bank_rad, self.tecs = tuple(gains), tuple(mb), None if tecs is None else tuple(tecs)
+        self._is_tecs = tecs is not None
+        from autopilot import kernels
 
-        # every constant as the scalar loops compute it, per wing in Python floats (one tuple per wing,
-        # the scalar pass's), then the arrays from those same values
+        self._fleet_update, self._sense_update = kernels.fleet_update, kernels.sense_update
+        self._nstate = kernels.NSTATE
+        # every constant as the scalar loops compute it, per wing in Python floats, one row per wing
         self._consts = [self._wing_constants(x, b, None if tecs is None else tecs[k])
                         for k, (x, b) in enumerate(zip(gains, mb))]
-        cols = [np.array(c, dtype=float) for c in zip(*self._consts)]
-        (self._max_bank, rkp, rki, rkd, self._kr, self._wash_tau, pkp, pki, pkd, self._pitch_trim, self._elev_trim,
-         self._thr_trim, self._pitch_ff, self._min_pitch, self._max_pitch, self._max_elev) = cols[:16]
-        self._neg_max_bank = np.array([-b for b in mb])
-        self._roll, self._pitch = (rkp, rki, rkd), (pkp, pki, pkd)
-        self._any_kr = bool(np.any(self._kr != 0.0))
-        one = np.ones(n)
-        if tecs is None:
-            # stacked outer loops: altitude (PIDRate on the low-passed climb rate) and airspeed (PI)
-            akp, aki, self._alt_kd, alo, ahi, skp, ski, slo, shi = cols[16:]
-            kp2, ki2, lo2, hi2 = (akp, skp), (aki, ski), (alo, slo), (ahi, shi)
-        else:
-            (tkp, tki, tlo, thi, bkp, bki, blo, bhi, self._k_h, self._k_v, self._max_climb) = cols[16:]
-            self._neg_max_climb = np.array([-c[-1] for c in self._consts])
-            kp2, ki2, lo2, hi2 = (tkp, bkp), (tki, bki), (tlo, blo), (thi, bhi)
-        # rows: 0 roll, 1 and 2 the outer loops (classic: altitude, airspeed; TECS: total, balance)
-        self._kp3 = np.array([rkp, kp2[0], kp2[1]])
-        self._ki3 = np.array([rki, ki2[0], ki2[1]])
-        self._lo3 = np.array([-one, lo2[0], lo2[1]])
-        self._hi3 = np.array([one, hi2[0], hi2[1]])
+        c = np.zeros((n, kernels.NCONST))
+        for k, row in enumerate(self._consts):
+            c[k, :len(row)] = row
+        self._c = c
+        self._out = np.empty((5, n))
         self.reset()
 
     @staticmethod
@@ -181,262 +156,67 @@ class FleetAutopilot:
 
     def reset(self) -> None:
         """Integrals to zero, filters re-initialised on the next call (a fresh ``Autopilot``)."""
-        n = self.n
         self._first = True
-        self._i3 = np.zeros((3, n))  # roll, outer loop 1, outer loop 2 integrals
-        self._i_pitch = np.zeros(n)
-        self._wash = np.zeros(n)  # washout low-pass of r
-        self._climb_f = np.zeros(n)  # classic: low-passed climb rate; TECS: _h_dot
-        self._v_f = np.zeros(n)  # TECS
-        self._v_dot = np.zeros(n)
-        self._v_prev = np.zeros(n)
-        # the scalar pass's state, per wing: [roll i, outer 1 i, outer 2 i, pitch i, washout xf, climb f,
-        # v_f, v_prev, v_dot]
-        self._s = [[0.0] * 9 for _ in range(n)]
+        # per wing: [roll i, outer 1 i, outer 2 i, pitch i, washout xf, climb f, v_f, v_prev, v_dot]
+        self._st = np.zeros((self.n, self._nstate))
 
     # ------------------------------------------------------------------ state views (for tests, inspection)
     def integrals(self) -> dict[str, np.ndarray]:
         """The integrators' values by loop name (copies)."""
-        if self.backend == "scalar":
-            s = np.array(self._s).T
-            i3, ip = s[:3], s[3]
-        else:
-            i3, ip = self._i3, self._i_pitch
+        s = self._st.T
         names = ("total", "balance") if self.tecs is not None else ("alt", "speed")
-        return {"roll": i3[0].copy(), names[0]: i3[1].copy(), names[1]: i3[2].copy(), "pitch": ip.copy()}
+        return {"roll": s[0].copy(), names[0]: s[1].copy(), names[1]: s[2].copy(), "pitch": s[3].copy()}
 
     # ------------------------------------------------------------------ the tick
-    def update(self, dt: float, bank_sp, alt_sp, speed_sp, sense: FleetSense) -> FleetCommand:
-        """One control tick of every wing (the setpoints: one element per wing, radians, m, m/s)."""
-        if self.backend == "scalar":
-            return self._update_scalar(dt, bank_sp, alt_sp, speed_sp, sense)
-        return self._update_numpy(dt, bank_sp, alt_sp, speed_sp, sense)
-
-    def _update_numpy(self, dt, bank_sp, alt_sp, speed_sp, s: FleetSense) -> FleetCommand:
-        dt = float(dt)
-        bank_sp = np.asarray(bank_sp, dtype=float)
-        alt_sp = np.asarray(alt_sp, dtype=float)
-        speed_sp = np.asarray(speed_sp, dtype=float)
-        phi, theta, p, q, r = s.phi_rad, s.theta_rad, s.p_radps, s.q_radps, s.r_radps
-        alt, airspeed, climb = s.alt_m, s.airspeed_mps, s.climb_rate_mps
+    def _take_first(self) -> bool:
         first = self._first
         self._first = False
-        bank_sp = _clamp(bank_sp, self._neg_max_bank, self._max_bank)
-        roll_ff = 0.0 - self._roll[2] * p  # PIDRate: feed_forward - kd rate, feed_forward 0.0 without the damper
-        if self._any_kr:
-            if first:
-                self._wash = np.array(r, dtype=float)
-            self._wash = self._wash + dt / (self._wash_tau + dt) * (r - self._wash)
-            yaw_ff = -self._kr * (r - self._wash)
-            roll_ff = np.where(self._kr != 0.0, yaw_ff - self._roll[2] * p, roll_ff)
-        # cos and sin of the bank from math, as the scalar loops take them
-        phil = phi.tolist()
-        cos_phi = np.array([math.cos(x) for x in phil])
-        sin_phi = np.array([math.sin(x) for x in phil])
-        cphi = np.where(0.5 > cos_phi, 0.5, cos_phi)  # max(cos, 0.5)
-        bank_ff = self._pitch_ff * (1.0 / cphi - 1.0)
-        if self.tecs is None:
-            if first:
-                self._climb_f = np.array(climb, dtype=float)
-            self._climb_f = self._climb_f + dt / (0.5 + dt) * (climb - self._climb_f)
-            ff1, e1 = 0.0 - self._alt_kd * self._climb_f, alt_sp - alt
-            ff2, e2 = 0.0, speed_sp - airspeed
-        else:
-            if first:
-                self._v_f = np.array(airspeed, dtype=float)
-            self._v_f = self._v_f + dt / (0.5 + dt) * (airspeed - self._v_f)
-            v_f = self._v_f
-            if not first:
-                a = dt / (1.0 + dt)
-                self._v_dot = self._v_dot + a * ((v_f - self._v_prev) / dt - self._v_dot)
-            self._v_prev = v_f
-            if first:
-                self._climb_f = np.array(climb, dtype=float)
-            self._climb_f = self._climb_f + dt / (0.5 + dt) * (climb - self._climb_f)
-            v = np.where(1.0 > v_f, 1.0, v_f)
-            h_dot_sp = _clamp(self._k_h * (alt_sp - alt), self._neg_max_climb, self._max_climb)
-            v_dot_sp = self._k_v * (speed_sp - v_f)
-            e_h, e_v = (h_dot_sp - self._climb_f) / v, (v_dot_sp - self._v_dot) / G0_MPS2
-            ff1, e1 = 0.0, e_h + e_v
-            ff2, e2 = 0.0, e_h - e_v
-        ff3 = np.empty((3, self.n))
-        ff3[0], ff3[1], ff3[2] = roll_ff, ff1, ff2
-        e3 = np.empty((3, self.n))
-        e3[0], e3[1], e3[2] = bank_sp - phi, e1, e2
-        u3, self._i3 = _pi(ff3, e3, self._kp3, self._ki3, self._lo3, self._hi3, self._i3, dt)
-        aileron = u3[0]
-        if self.tecs is None:
-            theta_sp = _clamp((self._pitch_trim + bank_ff) + u3[1], self._min_pitch, self._max_pitch)
-            throttle = self._thr_trim + u3[2]
-        else:
-            throttle = _clamp(self._thr_trim + u3[1], 0.0, 1.0)
-            theta_sp = _clamp((self._pitch_trim + bank_ff) + u3[2], self._min_pitch, self._max_pitch)
-        # the pitch loop's range: the travel the aileron leaves, capped nose-up at max_elevator
-        room = 1.0 - np.abs(aileron)
-        lo = -room
-        hi = np.where(self._max_elev < room, self._max_elev, room)  # min(room, max_elevator)
-        theta_dot = q * cos_phi - r * sin_phi
-        kp, ki, kd = self._pitch
-        elevator, self._i_pitch = _pi(self._elev_trim - kd * theta_dot, theta_sp - theta, kp, ki, lo, hi,
-                                      self._i_pitch, dt)
-        throttle = _clamp(throttle, 0.0, 1.0)
-        left, right = mix_elevons_fleet(elevator, aileron)
-        return FleetCommand(elevator, aileron, throttle, left, right)
+        return first
 
-    def _sync_to_scalar(self) -> None:
-        """The array state into the scalar pass's per-wing lists (same floats)."""
-        cols = np.vstack([self._i3, self._i_pitch, self._wash, self._climb_f, self._v_f, self._v_prev, self._v_dot])
-        self._s = cols.T.tolist()
-
-    def _sync_from_scalar(self) -> None:
-        a = np.array(self._s, dtype=float).reshape(self.n, 9).T
-        self._i3 = a[:3].copy()
-        self._i_pitch, self._wash, self._climb_f, self._v_f, self._v_prev, self._v_dot = (a[k].copy() for k in range(3, 9))
-
-    def _update_scalar(self, dt, bank_sp, alt_sp, speed_sp, s: FleetSense) -> FleetCommand:
-        sensed = zip(s.phi_rad.tolist(), s.theta_rad.tolist(), s.p_radps.tolist(), s.q_radps.tolist(),
-                     s.r_radps.tolist(), s.alt_m.tolist(), s.airspeed_mps.tolist(), s.climb_rate_mps.tolist())
-        out = np.array(self.update_rows(dt, np.asarray(bank_sp, dtype=float).tolist(),
-                                        np.asarray(alt_sp, dtype=float).tolist(),
-                                        np.asarray(speed_sp, dtype=float).tolist(), sensed), dtype=float)
-        out = out.reshape(self.n, 5).T
+    def update(self, dt: float, bank_sp, alt_sp, speed_sp, sense: FleetSense) -> FleetCommand:
+        """One control tick of every wing (the setpoints: one element per wing, radians, m, m/s)."""
+        n = self.n
+        x = np.empty((8, n))
+        x[0], x[1], x[2], x[3] = sense.phi_rad, sense.theta_rad, sense.p_radps, sense.q_radps
+        x[4], x[5], x[6], x[7] = sense.r_radps, sense.alt_m, sense.airspeed_mps, sense.climb_rate_mps
+        out = np.empty((5, n))
+        self._fleet_update(float(dt), self._take_first(), self._is_tecs, self._c, self._st, _vec(bank_sp, n),
+                           _vec(alt_sp, n), _vec(speed_sp, n), x, out)
         return FleetCommand(out[0], out[1], out[2], out[3], out[4])
 
     def update_rows(self, dt: float, bank_sp: Sequence[float], alt_sp: Sequence[float], speed_sp: Sequence[float],
                     sensed) -> list[tuple[float, float, float, float, float]]:
-        """``update`` on plain floats, for small fleets where array conversions cost more than the loops.
+        """``update`` on plain floats in and out, for callers that hold rows.
 
         sensed: one row per wing, (phi, theta, p, q, r, alt, airspeed, climb_rate) in ``FleetSense``'s
         order (``AttitudeSensors.sense_rows``); -> one row per wing, (elevator, aileron, throttle,
-        elevon_left, elevon_right). Same state, same numbers as ``update`` with either backend.
+        elevon_left, elevon_right). Same state, same numbers as ``update``.
         """
-        dt = float(dt)
-        first = self._first
-        self._first = False
-        if self.backend != "scalar":
-            self._sync_to_scalar()
-        tecs = self.tecs is not None
-        a05 = dt / (0.5 + dt)
-        a1 = dt / (1.0 + dt)
-        out = []
-        append = out.append
-        cos, sin = math.cos, math.sin
-        rows = zip(self._consts, self._s, bank_sp, alt_sp, speed_sp, sensed)
-        for c, st, bank, alt_set, v_set, (phi, theta, p, q, r, alt, airspeed, climb) in rows:
-            (mb, rkp, rki, rkd, kr, wtau, pkp, pki, pkd, pt, et, tt, pff, minp, maxp, maxe) = c[:16]
-            # bank setpoint clamp
-            bank = -mb if bank < -mb else mb if bank > mb else bank
-            # roll: PIDRate(bank - phi, p) with the yaw damper's washout as feed-forward
-            if kr:
-                if first:
-                    st[4] = r
-                st[4] += dt / (wtau + dt) * (r - st[4])
-                yff = -kr * (r - st[4])
-            else:
-                yff = 0.0
-            e = bank - phi
-            ff = yff - rkd * p
-            i = st[0]
-            fk = ff + rkp * e
-            u = fk + i
-            if -1.0 < u < 1.0 or (u >= 1.0 and e < 0.0) or (u <= -1.0 and e > 0.0):
-                i += rki * e * dt
-                st[0] = i
-                u = fk + i
-            aileron = -1.0 if u < -1.0 else 1.0 if u > 1.0 else u
-            room = 1.0 - abs(aileron)
-            plo, phi_lim = -room, (maxe if maxe < room else room)
-            cp = cos(phi)
-            cphi = 0.5 if 0.5 > cp else cp
-            if tecs:
-                (thr_kp, thr_ki, thr_lo, thr_hi, bal_kp, bal_ki, bal_lo, bal_hi, k_h, k_v, mc) = c[16:]
-                if first:
-                    st[6] = airspeed
-                st[6] += a05 * (airspeed - st[6])
-                vf = st[6]
-                if not first:
-                    st[8] += a1 * ((vf - st[7]) / dt - st[8])
-                st[7] = vf
-                if first:
-                    st[5] = climb
-                st[5] += a05 * (climb - st[5])
-                hd = st[5]
-                v = 1.0 if 1.0 > vf else vf
-                h_dot_sp = k_h * (alt_set - alt)
-                h_dot_sp = -mc if h_dot_sp < -mc else mc if h_dot_sp > mc else h_dot_sp
-                v_dot_sp = k_v * (v_set - vf)
-                e_h, e_v = (h_dot_sp - hd) / v, (v_dot_sp - st[8]) / G0_MPS2
-                # total energy -> throttle
-                e = e_h + e_v
-                i = st[1]
-                fk = 0.0 + thr_kp * e
-                u = fk + i
-                if thr_lo < u < thr_hi or (u >= thr_hi and e < 0.0) or (u <= thr_lo and e > 0.0):
-                    i += thr_ki * e * dt
-                    st[1] = i
-                    u = fk + i
-                u = thr_lo if u < thr_lo else thr_hi if u > thr_hi else u
-                throttle = tt + u
-                throttle = 0.0 if throttle < 0.0 else 1.0 if throttle > 1.0 else throttle
-                # energy balance -> pitch
-                e = e_h - e_v
-                i = st[2]
-                fk = 0.0 + bal_kp * e
-                u = fk + i
-                if bal_lo < u < bal_hi or (u >= bal_hi and e < 0.0) or (u <= bal_lo and e > 0.0):
-                    i += bal_ki * e * dt
-                    st[2] = i
-                    u = fk + i
-                u = bal_lo if u < bal_lo else bal_hi if u > bal_hi else u
-                theta_sp = pt + pff * (1.0 / cphi - 1.0) + u
-            else:
-                (akp, aki, akd, alo, ahi, skp, ski, slo, shi) = c[16:]
-                theta_sp = pt + pff * (1.0 / cphi - 1.0)
-                if first:
-                    st[5] = climb
-                st[5] += a05 * (climb - st[5])
-                # altitude: PIDRate(alt error, low-passed climb rate)
-                e = alt_set - alt
-                i = st[1]
-                fk = (0.0 - akd * st[5]) + akp * e
-                u = fk + i
-                if alo < u < ahi or (u >= ahi and e < 0.0) or (u <= alo and e > 0.0):
-                    i += aki * e * dt
-                    st[1] = i
-                    u = fk + i
-                u = alo if u < alo else ahi if u > ahi else u
-                theta_sp += u
-                # airspeed: PI
-                e = v_set - airspeed
-                i = st[2]
-                fk = 0.0 + skp * e
-                u = fk + i
-                if slo < u < shi or (u >= shi and e < 0.0) or (u <= slo and e > 0.0):
-                    i += ski * e * dt
-                    st[2] = i
-                    u = fk + i
-                u = slo if u < slo else shi if u > shi else u
-                throttle = tt + u
-            theta_sp = minp if theta_sp < minp else maxp if theta_sp > maxp else theta_sp
-            # pitch: PIDRate(theta error, Euler pitch rate), trim as feed-forward, range from the mix
-            theta_dot = q * cp - r * sin(phi)
-            e = theta_sp - theta
-            i = st[3]
-            fk = (et - pkd * theta_dot) + pkp * e
-            u = fk + i
-            if plo < u < phi_lim or (u >= phi_lim and e < 0.0) or (u <= plo and e > 0.0):
-                i += pki * e * dt
-                st[3] = i
-                u = fk + i
-            elevator = plo if u < plo else phi_lim if u > phi_lim else u
-            throttle = 0.0 if throttle < 0.0 else 1.0 if throttle > 1.0 else throttle
-            # mix_elevons (aileron already within +-1; its clamp is the identity there, NaN included)
-            ail = -1.0 if aileron < -1.0 else 1.0 if aileron > 1.0 else aileron
-            room = 1.0 - abs(ail)
-            el = -room if elevator < -room else room if elevator > room else elevator
-            append((elevator, aileron, throttle, el - ail, el + ail))
-        if self.backend != "scalar":
-            self._sync_from_scalar()
+        n = self.n
+        x = np.array(sensed, dtype=np.float64).reshape(n, 8).T.copy()
+        sp = np.array((bank_sp, alt_sp, speed_sp), dtype=np.float64).reshape(3, n)
+        out = self._out
+        self._fleet_update(float(dt), self._take_first(), self._is_tecs, self._c, self._st, sp[0], sp[1], sp[2], x,
+                           out)
+        return list(zip(*out.tolist()))
+
+    def kernel_state(self) -> tuple:
+        """For a caller that runs ``kernels.sense_update`` inside its own compiled tick: (TECS or not, the
+        constants (n, NCONST), the state (n, NSTATE), updated in place by the kernel, whether this is the
+        first tick), the first-tick flag consumed as ``update`` consumes it."""
+        return self._is_tecs, self._c, self._st, self._take_first()
+
+    def sense_update(self, dt: float, bank_sp, alt_sp, speed_sp, truth: np.ndarray, cols: np.ndarray,
+                     bias: np.ndarray, std: np.ndarray, draws: np.ndarray, out: np.ndarray) -> np.ndarray:
+        """The sensors' arithmetic and ``update`` in one compiled call (``kernels.sense_update``).
+
+        truth: (13, n) float64 rows in ``JSBSimWing.sense()``'s order; cols: the 8 sensed rows (int64);
+        bias (n, 3), std (8,), draws (n, 8): ``AttitudeSensors``'s (``.bias``, ``.std``, ``draws()``); out: (5, n),
+        filled with elevator, aileron, throttle, elevon_left, elevon_right, and returned. The setpoints:
+        contiguous float64 arrays of n.
+        """
+        self._sense_update(float(dt), self._take_first(), self._is_tecs, self._c, self._st, bank_sp, alt_sp,
+                           speed_sp, truth, cols, bias, std, draws, out)
         return out
 
 

@@ -11,10 +11,12 @@ of the bare figures taken just before and after it, so a busy machine slows both
 The first array6dof set-up in a process (the twin's XML model read and its compiled kernels loaded from
 numba's on-disk cache) is reported on its own, not judged; the judged set-ups are the later ones.
 
-Then where the array6dof loop's time goes, per part (a second, instrumented run of the same config):
-the twin's frames (``Fleet.run``, and inside it each of its steps, by cProfile on a bare fleet), the wing
-I/O of fdm/array6dof_wings.py (property writes and reads, conversions), the autopilot and sensors, and
-the rest of the run loop (guidance, formation nodes and radio, GPS, recorder).
+Then where the array6dof loop's time goes, per part (a second, instrumented run of the same config): the
+vehicle's one compiled call per control tick (sensors, autopilot, mixing, commands, the twin's frames and
+reads), the Python of the vehicle's step around it, the logged reads (log values, wind), and the rest of
+the run loop (guidance, formation nodes and radio, GPS, recorder); the twin's frames inside the compiled
+call timed apart (its frame kernel run k frames in one compiled call), and ``Fleet.run()`` by cProfile
+on a bare fleet (the frame kernel's call from Python, as the jsbsim-style path makes it).
 
     python bench/bench_array6dof_run.py [--rounds 3]
 """
@@ -23,12 +25,15 @@ from __future__ import annotations
 
 import argparse
 import cProfile
+import math
 import pstats
 import statistics
 import subprocess
 import sys
 import time
 from pathlib import Path
+
+import numpy as np
 
 from experiments.simulation.config import load_config
 from experiments.simulation.runner import simulate
@@ -75,34 +80,67 @@ class Timer:
 
 
 def parts(cfg) -> tuple[dict, dict, float]:
-    """One instrumented array6dof run: seconds per part of the loop, calls, and the loop's wall time."""
-    import autopilot.fleet as AF
-    import autopilot.sensors as AS
-    import fdm.array6dof.fleet as FL
+    """One instrumented array6dof run: seconds per part of the loop, calls, and the loop's wall time.
+
+    The vehicle's control tick is one compiled call (experiments/simulation/vehicles/array6dof.py's
+    ``_control_tick``: sensors, autopilot, mixing, commands, the twin's frames and its reads) inside
+    ``ArraySixDofVehicles.step``, whose Python around it (gusts, setpoints, the noise draws, the twin's
+    bookkeeping, the heading) is the step less the call."""
+    import experiments.simulation.vehicles.array6dof as A6
     import fdm.array6dof_wings as AW
 
     t = Timer()
-    saved = [(FL.Fleet, "run", t.wrap(FL.Fleet, "run", "twin frames (Fleet.run)")),
-             (AW.ArrayWings, "fly", t.wrap(AW.ArrayWings, "fly", "wing I/O + twin frames")),
-             (AW.ArrayWings, "fly_rows", t.wrap(AW.ArrayWings, "fly_rows", "wing I/O + twin frames")),
+    build = A6._control_tick_kernel
+
+    class Holder:  # the compiled call, wrapped where the vehicle takes it
+        pass
+
+    def timed_build():
+        h = Holder()
+        h.call = build()
+        t.wrap(h, "call", "compiled tick")
+        return h.call
+
+    saved = [(A6.ArraySixDofVehicles, "step", t.wrap(A6.ArraySixDofVehicles, "step", "vehicle step")),
+             (AW.ArrayWings, "log_into", t.wrap(AW.ArrayWings, "log_into", "wing I/O (log, wind)")),
              (AW.ArrayWings, "log_values", t.wrap(AW.ArrayWings, "log_values", "wing I/O (log, wind)")),
              (AW.ArrayWings, "wind_enu", t.wrap(AW.ArrayWings, "wind_enu", "wing I/O (log, wind)")),
              (AW.ArrayWings, "set_gust_enu", t.wrap(AW.ArrayWings, "set_gust_enu", "wing I/O (log, wind)")),
-             (AF.FleetAutopilot, "update_rows", t.wrap(AF.FleetAutopilot, "update_rows", "autopilot")),
-             (AF.FleetAutopilot, "update", t.wrap(AF.FleetAutopilot, "update", "autopilot")),
-             (AS.AttitudeSensors, "sense_rows", t.wrap(AS.AttitudeSensors, "sense_rows", "sensors")),
-             (AS.AttitudeSensors, "sense", t.wrap(AS.AttitudeSensors, "sense", "sensors"))]
+             (A6, "_control_tick_kernel", build)]
+    A6._control_tick_kernel = timed_build
     try:
         r = simulate(cfg)
     finally:
-        for cls, name, f in saved:
-            setattr(cls, name, f)
+        for obj, name, f in saved:
+            setattr(obj, name, f)
     s = dict(t.s)
-    frames = s.pop("twin frames (Fleet.run)", 0.0)
-    io = s.pop("wing I/O + twin frames", 0.0) - frames  # fly() less the frames it ran
-    s = {"twin frames (Fleet.run)": frames, "wing I/O: fly() writes, reads, conversions": io, **s}
-    s["rest of the loop (guidance, formation, GPS, log, vehicle glue)"] = r.loop_s - sum(s.values())
-    return s, t.calls, r.loop_s
+    step = s.pop("vehicle step", 0.0)
+    gust = s.get("wing I/O (log, wind)", 0.0)  # (the gusts are written inside the step: none in imav2017)
+    out = {"compiled tick: sensors, autopilot, mixing, commands, twin frames, reads": s.pop("compiled tick", 0.0)}
+    out["vehicle step's Python around it (setpoints, draws, bookkeeping, heading)"] = \
+        step - out["compiled tick: sensors, autopilot, mixing, commands, twin frames, reads"]
+    out["wing I/O (log, wind)"] = gust
+    out["rest of the loop (guidance, formation, GPS, log, runner)"] = r.loop_s - step - gust
+    return out, t.calls, r.loop_s
+
+
+def compiled_frame_us(cfg, k: int = 2000) -> float:
+    """Microseconds per frame of the twin's frame kernel run inside compiled code (no call overhead):
+    ``_tick_kernel`` with k frames in one call, the commands at trim."""
+    from experiments.simulation.vehicles import VEHICLES
+    from fdm.array6dof_wings import _tick_kernel
+
+    v = VEHICLES["array6dof"](cfg)
+    w = v.fleet
+    cmd = np.ascontiguousarray(np.array([w._duty * 0.0, w._duty * 0.0, np.full(w.n, 0.5)]))
+    out = np.zeros((13, w.n))
+    w.tick_done(_tick_kernel(cmd, *w.tick_args(1), out), 1, out)  # the IC's first frame (Python path)
+    best = math.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        w.tick_done(_tick_kernel(cmd, *w.tick_args(k), out), k, out)
+        best = min(best, (time.perf_counter() - t0) / k * 1e6)
+    return best
 
 
 def fleet_profile(cfg, frames: int = 6000) -> list[tuple[str, float, int]]:
@@ -190,7 +228,11 @@ def main() -> None:
     ticks = cfg_a.ticks(cfg_a.duration_s)
     print(f"array6dof loop by part (instrumented run, loop {loop:.3f} s, {ticks} control ticks):")
     for k, v in s.items():
-        print(f"  {k:62s} {v:7.3f} s  {v / loop * 100:5.1f} %  {v / ticks * 1e6:7.1f} us per tick")
+        print(f"  {k:74s} {v:7.3f} s  {v / loop * 100:5.1f} %  {v / ticks * 1e6:7.1f} us per tick")
+    us = compiled_frame_us(cfg_a)
+    fr = us * frames * 1e-6
+    print(f"  of the compiled tick, the twin's frames (kernel alone, {us:.2f} us per frame of {n} wings, best of 3):"
+          f" {fr:.3f} s  {fr / loop * 100:5.1f} %  {fr / ticks * 1e6:7.1f} us per tick")
     prof = fleet_profile(cfg_a)
     total = sum(r[1] for r in prof)
     print(f"Fleet.run() alone, cProfile ({n} wings; {total:.1f} us per frame under the profiler), top parts:")

@@ -7,9 +7,13 @@ propeller, the control tick (elevons and throttle written, the FDM steps run) an
 and ENU (``sense()``, ``log_values()``, ``wind_enu()``), and the gusts of a shared turbulence field. It
 reads and writes the same properties, in the same order and with the same float operations, as
 JSBSimWing does, so that a run flown on it differs from the JSBSim one only by the twin's own
-differences from JSBSim. It talks to the twin only through its property interface
-(``fleet[name]``, ``run_ic()``, ``run()``, ``status``); like the wing, it never imports ``autopilot``,
-``formation`` or ``experiments``.
+differences from JSBSim. It talks to the twin through its property interface (``fleet[name]``,
+``reader``/``writer``, ``run_ic()``, ``run()``, ``status``), except in the compiled control tick
+(``fly_into``, ``tick_args``/``tick_done`` and ``_tick_kernel``: commands, k frames and the reads in one
+numba call), which reaches into ``Fleet``'s internals (its state, frame kernel and arguments, time, held
+wings, on-demand auxiliary values; gathered in ``_FleetFrames``) and is checked against the property path
+bit for bit (tests/test_fleet_vehicle.py); like the wing, it never imports ``autopilot``, ``formation`` or
+``experiments``.
 
 What the twin does not model, and how it is stood in for:
   * JSBSim's own Dryden turbulence (``atmosphere/turb-type``, its seeds): refused (``Turbulence`` given).
@@ -29,7 +33,10 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+from numba import njit
 
+from fdm.array6dof.fleet import STATUS_OK, _frame_kernel
+from fdm.array6dof.propagate import _k_aux_cold
 from fdm.battery import pack
 from fdm.jsbsim_wing import (_A, _E2, _HALF_PI, _TWO_PI, DEFAULT_AIRCRAFT_DIR, FT, KG_PER_LB, JSBSimWing,
                              PropertyError, Turbulence, WingInit, WingParams, _dcm_body_to_ned, _engine_constants,
@@ -125,6 +132,11 @@ class ArrayWings:
         self._duty = np.zeros(n)
         self._lo = np.array([[-1.0], [-1.0], [0.0]])  # the commands' limits (elevons, elevons, duty)
         self._hi = np.ones((3, 1))
+        self._lo1, self._hi1 = self._lo[:, 0].copy(), self._hi[:, 0].copy()  # fly_into's limits
+        _check_tick_cache()
+        self._frames = _FleetFrames(f)
+        # sense_rows's constants for _sense_kernel: the ENU origin, the rotation, the ellipsoid, the units
+        self._frame_consts = np.array([self._x0, self._y0, self._z0, *self._rot, _A, _E2, FT, _HALF_PI, _TWO_PI])
         self._tick = 0
         self._fresh = True
         self.settle_extra = np.zeros(n, dtype=bool)  # wings whose settle went on freewheeling (see reset)
@@ -315,6 +327,50 @@ class ArrayWings:
         self.step(n_steps)
         return self.sense_rows()
 
+    def fly_into(self, commands: np.ndarray, n_steps: int, out: np.ndarray) -> None:
+        """``fly`` for the vehicle's compiled tick, in one compiled call (``_tick_kernel``) when it can:
+        ``commands`` (3, n) left elevon, right elevon, duty, clipped and written as ``_write_controls``
+        does; ``n_steps`` frames, each ``Fleet.run()``'s; then every wing's sense() row written into ``out``
+        (13, n, float64; row i the SENSE_FIELDS field i), ``sense_rows``'s operations, the same bits.
+
+        The frames run compiled while no wing is held (``Fleet.run`` holds a wing from the frame it struck
+        or diverged in) and the IC's first frame is done (``step``'s rectangular-Euler frame); the frame in
+        which a wing fails ends the compiled run, Fleet.run's bookkeeping of it is done here, and the rest
+        of the tick goes through ``step`` (``Fleet.run``) and the reader. This reaches into ``Fleet``'s
+        internals (its state, frame kernel and arguments, time, held wings, on-demand auxiliary values):
+        ``_FleetFrames`` gathers them, and tests/test_fleet_vehicle.py checks the result against ``fly``."""
+        self.tick_done(_tick_kernel(commands, *self.tick_args(n_steps), out), n_steps, out)
+
+    def tick_args(self, n_steps: int) -> tuple:
+        """``_tick_kernel``'s arguments between ``commands`` and ``out`` for a tick of ``n_steps`` frames (the
+        frames left to ``step`` when they cannot run compiled: see ``fly_into``)."""
+        f = self.fleet
+        ff, st = self._frames, f.state
+        fast = not self._fresh and f._held is None and f.dt != 0.0
+        return (self._lo1, self._hi1, f.P, ff.cmd_rows, self._duty, n_steps if fast else 0, st.x, f.dt,
+                st.integrators, st.head, ff.nhist, st.gravity_model, f._time, f._args, ff.refresh, f.out.block,
+                ff.lazy_rows, ff.lazy_cols, ff.p_at, ff.p_rows, ff.b_at, ff.b_cols, ff.raw, self._frame_consts)
+
+    def tick_done(self, result: tuple, n_steps: int, out: np.ndarray) -> None:
+        """After ``_tick_kernel`` (``result``: its return): the fleet's time, integrator history and on-demand
+        values brought up to the frames it ran, ``Fleet.run``'s bookkeeping of a frame in which wings
+        failed, and the frames it left run through ``step`` and read into ``out``."""
+        head, time, done, new, read = result
+        f = self.fleet
+        if done:
+            f.state.head, f._time = head, time
+            f._cold_stale = False if read and self._frames.refresh else not f._aux_full
+            self._tick += done
+        if new:  # Fleet.run's bookkeeping of the frame in which wings struck or diverged
+            st = f.state
+            idx = np.flatnonzero(f.status != STATUS_OK)
+            if f._cold_stale:
+                f._refresh()
+            f._held = (idx, st.x[idx].copy(), f.P[:, idx].copy(), f.out.block[idx].copy())
+        if not read:
+            self.step(n_steps - done)
+            _sense_kernel(self._read_sense(), self._frame_consts, out)
+
     def _raw_sense(self) -> np.ndarray:
         return self._read_sense()  # (13, n) in SENSE_READS order
 
@@ -387,6 +443,12 @@ class ArrayWings:
         out[:, 12] = raw[11] > 0.5
         return out
 
+    def log_into(self, logged: np.ndarray, wind: np.ndarray) -> bool:
+        """``log_values`` and ``wind_enu`` for the vehicle's buffers, converted by one compiled call: logged
+        (12, n) gets the LOG_FIELDS rows but the strike latch, wind (3, n) the total wind east, north, up;
+        -> whether some wing's strike latch is set or its pack is empty (the same values and operations)."""
+        return _log_kernel(self._read_log(), self._duty, self._read_wind(), logged, wind)
+
     def set_gust_enu(self, east_mps, north_mps, up_mps) -> None:
         """Every wing's gust (m/s, ENU; one element per wing) on top of the steady wind from the next
         frame on, held until set again (JSBSimWing.set_gust_enu)."""
@@ -400,6 +462,173 @@ class ArrayWings:
         """Every wing's total wind (steady + gust), (n, 3) east, north, up (m/s): JSBSimWing.wind_enu()."""
         gn, ge, gd = self._read_wind()
         return np.column_stack((ge * FT, gn * FT, -gd * FT))
+
+
+def drop_stale_cache(module_file: str, names: Sequence[str], deps: Sequence[Path]) -> None:
+    """Delete numba's on-disk cache of the functions ``names`` of ``module_file`` when a file they call
+    into (``deps``) has changed since the cache was written: numba checks only the decorated function's
+    own file, so a cached caller would keep the old code of a callee in another module. The sources'
+    hash is kept next to the cache (numba's default place, the module's __pycache__); where that is not
+    writable the check is skipped. Call before the functions' first call in the process."""
+    import hashlib
+
+    cache = Path(module_file).parent / "__pycache__"
+    stem = Path(module_file).stem
+    try:
+        digest = hashlib.sha256(b"".join(Path(d).read_bytes() for d in sorted(map(str, deps)))).hexdigest()
+        for name in names:
+            stamp = cache / f"{stem}.{name}.deps"
+            if stamp.exists() and stamp.read_text() == digest:
+                continue
+            for old in cache.glob(f"{stem}.{name}-*.nb[ic]"):
+                old.unlink(missing_ok=True)
+            cache.mkdir(exist_ok=True)
+            stamp.write_text(digest)
+    except OSError:
+        pass
+
+
+_TWIN_SOURCES = sorted((Path(__file__).parent / "array6dof").glob("*.py"))
+_CHECKED = False
+
+
+def _check_tick_cache() -> None:
+    """``drop_stale_cache`` for this module's compiled tick (it runs the twin's frame kernel), once a process."""
+    global _CHECKED
+    if not _CHECKED:
+        drop_stale_cache(__file__, ["_tick_kernel"], _TWIN_SOURCES)
+        _CHECKED = True
+
+
+class _FleetFrames:
+    """What ``_tick_kernel`` needs of a ``Fleet`` beyond its public interface, resolved once: the rows of the
+    commands in its property store, the sense reads as ``Fleet.reader`` resolves them (rows of P and columns
+    of the equations of motion's block), whether those include values FGAuxiliary reports on demand
+    (``Fleet._refresh``: the cold block and the lazy Euler rows), and the history depth of the integrators."""
+
+    def __init__(self, f) -> None:
+        from fdm.array6dof import propagate as B
+
+        looks = [f._lookup(name) for name in SENSE_READS]
+        if any(kind not in ("p", "b") for kind, _, _ in looks):
+            raise KeyError("array twin: a sense read is neither a property of the model nor of the equations of motion")
+        self.cmd_rows = np.array([f._lookup(k)[1] for k in ("fcs/elevon-left-cmd-norm", "fcs/elevon-right-cmd-norm",
+                                                             "fcs/throttle-cmd-norm")], dtype=np.int64)
+        self.p_at = np.array([i for i, (kind, _, _) in enumerate(looks) if kind == "p"], dtype=np.int64)
+        self.p_rows = np.array([key for kind, key, _ in looks if kind == "p"], dtype=np.int64)
+        self.b_at = np.array([i for i, (kind, _, _) in enumerate(looks) if kind == "b"], dtype=np.int64)
+        self.b_cols = np.array([key for kind, key, _ in looks if kind == "b"], dtype=np.int64)
+        lazy = any(int(r) in f._lazy_p for r in self.p_rows) or any(B.NHOT <= int(c) < B.NAUX for c in self.b_cols)
+        self.refresh = bool(lazy and not f._aux_full)  # after a frame, the reads need Fleet._refresh first
+        self.lazy_rows = np.array(list(f._lazy_p), dtype=np.int64)
+        self.lazy_cols = np.array([f._lazy_p[r] for r in f._lazy_p], dtype=np.int64)
+        self.nhist = int(B.NHIST)
+        self.raw = np.zeros((len(SENSE_READS), f.n))
+
+
+@njit(cache=True)
+def _tick_kernel(cmd, lo, hi, P, cmd_rows, duty, k, x, dt, integ, head, nhist, gmodel, time, args, refresh, block,
+                 lazy_rows, lazy_cols, p_at, p_rows, b_at, b_cols, raw, consts, out):
+    """One control tick of the twin: the commands clipped (np.clip's semantics: NaN passes) and written, k
+    frames of ``Fleet.run`` (time and integrator history advanced as it does), stopping after a frame in
+    which wings fail; then, when all k ran, the sense reads (``Fleet.reader``'s, after ``Fleet._refresh``'s
+    on-demand values when ``refresh``) converted into ``out`` (``_sense_kernel``).
+    -> (head, time, frames done, wings failed in the last frame, whether ``out`` was written)."""
+    n = P.shape[1]
+    for j in range(3):
+        r = cmd_rows[j]
+        for i in range(n):
+            v = cmd[j, i]
+            if not math.isnan(v):  # np.clip: min(max(v, lo), hi), NaN kept
+                v = v if v > lo[j] else lo[j]
+                v = v if v < hi[j] else hi[j]
+            P[r, i] = v
+            if j == 2:
+                duty[i] = v
+    done = 0
+    new = 0
+    for _ in range(k):
+        time += dt
+        head = (head + nhist - 1) % nhist  # an integrating frame pushes one derivative (State._next_head)
+        new = _frame_kernel(x, dt, integ, head, gmodel, time, *args)
+        done += 1
+        if new:
+            break
+    if k == 0 or done < k or new:
+        return head, time, done, new, False
+    if refresh:  # Fleet._refresh: FGAuxiliary's reported values, then the lazy Euler rows
+        _k_aux_cold(x, block)
+        for j in range(lazy_rows.shape[0]):
+            for i in range(n):
+                P[lazy_rows[j], i] = block[i, lazy_cols[j]]
+    for j in range(p_at.shape[0]):
+        for i in range(n):
+            raw[p_at[j], i] = P[p_rows[j], i]
+    for j in range(b_at.shape[0]):
+        for i in range(n):
+            raw[b_at[j], i] = block[i, b_cols[j]]
+    _sense_kernel(raw, consts, out)
+    return head, time, done, new, True
+
+
+@njit(cache=True)
+def _sense_kernel(raw, k, out):
+    """``ArrayWings.sense_rows``'s conversion of the raw reads (13, n) into sense() rows ``out`` (13, n): the
+    same float operations in the same order (math's sin, cos, sqrt are the C library's, as Python's), so
+    the same bits. k: x0, y0, z0, the 9 rotation terms (row-major), _A, _E2, FT, _HALF_PI, _TWO_PI."""
+    x0, y0, z0 = k[0], k[1], k[2]
+    r00, r01, r10, r11, r12, r20, r21, r22 = k[3], k[4], k[6], k[7], k[8], k[9], k[10], k[11]
+    a, e2, ft, half_pi, two_pi = k[12], k[13], k[14], k[15], k[16]
+    pi = math.pi
+    for i in range(raw.shape[1]):
+        lat, lon, h = raw[0, i], raw[1, i], raw[2, i]
+        sl, cl = math.sin(lat), math.cos(lat)
+        nn = a / math.sqrt(1.0 - e2 * sl * sl)
+        h *= ft
+        dx = (nn + h) * cl * math.cos(lon) - x0
+        dy = (nn + h) * cl * math.sin(lon) - y0
+        dz = (nn * (1.0 - e2) + h) * sl - z0
+        yaw = half_pi - raw[6, i]
+        if yaw > pi:
+            yaw -= two_pi
+        elif yaw <= -pi:
+            yaw += two_pi
+        out[0, i] = r00 * dx + r01 * dy
+        out[1, i] = r10 * dx + r11 * dy + r12 * dz
+        out[2, i] = r20 * dx + r21 * dy + r22 * dz
+        out[3, i] = raw[4, i] * ft
+        out[4, i] = raw[3, i] * ft
+        out[5, i] = raw[7, i] * ft
+        out[6, i] = raw[8, i]
+        out[7, i] = raw[9, i]
+        out[8, i] = yaw
+        out[9, i] = raw[10, i]
+        out[10, i] = raw[11, i]
+        out[11, i] = raw[12, i]
+        out[12, i] = -raw[5, i] * ft
+
+
+@njit(cache=True)
+def _log_kernel(raw, duty, raw_wind, logged, wind):
+    """``log_values``'s rows but the last (the strike latch) into logged, ``wind_enu``'s into wind (as rows);
+    -> a strike latch set (> 0.5) or an empty pack (soc <= 0, LOG_FIELDS row 9) on some wing."""
+    pi, half_pi, two_pi, ft = math.pi, _HALF_PI, _TWO_PI, FT
+    flag = False
+    for i in range(raw.shape[1]):
+        logged[0, i] = raw[0, i]
+        yaw = half_pi - raw[1, i]
+        logged[1, i] = yaw - two_pi if yaw > pi else (yaw + two_pi if yaw <= -pi else yaw)
+        for j in range(2, 5):
+            logged[j, i] = raw[j, i]
+        logged[5, i] = duty[i]
+        for j in range(6, 12):
+            logged[j, i] = raw[j - 1, i]
+        if raw[11, i] > 0.5 or logged[9, i] <= 0.0:
+            flag = True
+        wind[0, i] = raw_wind[1, i] * ft
+        wind[1, i] = raw_wind[0, i] * ft
+        wind[2, i] = -raw_wind[2, i] * ft
+    return flag
 
 
 def _yaw(psi: np.ndarray) -> np.ndarray:

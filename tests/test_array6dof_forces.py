@@ -264,3 +264,21 @@ def test_every_aircraft_loads_and_its_files_are_found_as_jsbsim_finds_them():
         # the variants share wing15's power system through a relative <system file>
         assert any(f.endswith("wing15/Systems/power.xml") for f in ac.files), (name, ac.files)
         assert ac.engines and ac.engines[0].propeller.c_thrust is not None
+
+
+def test_a_changed_source_drops_the_packages_compiled_kernels(tmp_path):
+    """numba checks a cached kernel against its own file only; the package's guard drops every kernel's cache
+    when any of its modules changed (a frame kernel would otherwise keep a callee's old code)."""
+    from fdm.array6dof import drop_stale_kernels
+
+    pkg = tmp_path / "pkg"
+    (pkg / "__pycache__").mkdir(parents=True)
+    (pkg / "a.py").write_text("x = 1\n")
+    (pkg / "b.py").write_text("y = 2\n")
+    kernel = pkg / "__pycache__" / "a.f-3.py311.nbi"
+    kernel.write_text("cached")
+    assert drop_stale_kernels(pkg) and not kernel.exists()  # no record of the sources yet: dropped
+    kernel.write_text("cached")
+    assert not drop_stale_kernels(pkg) and kernel.exists()  # unchanged: kept
+    (pkg / "b.py").write_text("y = 3\n")  # another module than the kernel's
+    assert drop_stale_kernels(pkg) and not kernel.exists()

@@ -1,4 +1,5 @@
-"""The fleet autopilot (autopilot/fleet.py) against one autopilot.loops.Autopilot per wing: bit for bit."""
+"""The fleet autopilot (autopilot/fleet.py over the compiled loops of autopilot/kernels.py) against one
+autopilot.loops.Autopilot per wing: bit for bit."""
 
 import math
 
@@ -9,7 +10,9 @@ from hypothesis import strategies as st
 
 from autopilot.design import DesignTargets, PlantCoefficients, design_gains
 from autopilot.fleet import FleetAutopilot, FleetSense, TecsSettings, mix_elevons_fleet
+from autopilot.kernels import trig
 from autopilot.loops import TECS, Autopilot, Gains, mix_elevons
+from autopilot.sensors import SENSE_COLUMNS, AttitudeSensors
 
 COEFFS = PlantCoefficients(11.0, 9.4, 31.5, 2.4, 94.7, 23.8, 0.47, 10.5, 0.083, 0.50, 0.46, 0.083)
 DT = 1.0 / 60.0
@@ -63,8 +66,8 @@ def same(a, b) -> bool:
     return np.asarray(a, dtype=float).tobytes() == np.asarray(b, dtype=float).tobytes()
 
 
-@pytest.mark.parametrize("backend,how", [("numpy", "array"), ("scalar", "array"), ("scalar", "rows"),
-                                         ("numpy", "alternate")])
+# the backend names only the vehicles' choice of I/O form around the one compiled implementation
+@pytest.mark.parametrize("backend,how", [("numpy", "array"), ("scalar", "rows"), ("numpy", "alternate")])
 @pytest.mark.parametrize("vertical", ["classic", "tecs"])
 @pytest.mark.parametrize("damper", ["off", "on", "mixed"])
 @pytest.mark.parametrize("seed", [0, 1])
@@ -153,3 +156,39 @@ def test_extreme_inputs_bit_for_bit(rows, vertical, backend):
             cmd = fleet.update(DT, x[:, 0], x[:, 1], x[:, 2], sense)
             ref = np.array([ap.update(DT, *row) for ap, row in zip(aps, x.tolist())])
             assert same(cmd.elevator, ref[:, 0]) and same(cmd.aileron, ref[:, 1]) and same(cmd.throttle, ref[:, 2])
+
+
+def test_kernel_trigonometry_is_the_math_modules():
+    """The compiled loops' cos and sin are the C library's, as Python's math (no SVML, no other libm):
+    checked over angles where a different implementation would show an ulp somewhere."""
+    rng = np.random.default_rng(5)
+    x = np.concatenate([rng.uniform(-4.0, 4.0, 20000), rng.uniform(-1e3, 1e3, 2000), [0.0, -0.0, 1e-300, math.pi,
+                                                                                        -math.pi / 2, 1e6]])
+    out = np.empty((2, x.size))
+    trig(x, out)
+    assert same(out[0], [math.cos(v) for v in x.tolist()]) and same(out[1], [math.sin(v) for v in x.tolist()])
+
+
+@pytest.mark.parametrize("vertical", ["classic", "tecs"])
+def test_sense_update_is_the_sensors_then_update(vertical):
+    """The sensors' arithmetic in the compiled call (truth + bias + std * draw) equals
+    AttitudeSensors.sense followed by update, bit for bit, on the same streams."""
+    n = 5
+    rng, aps, gains, banks, ts = build(7, n, vertical, "mixed")
+    tecs = None if vertical == "classic" else ts
+    a, b = FleetAutopilot(gains, banks, tecs), FleetAutopilot(gains, banks, tecs)
+
+    def sensors():
+        return AttitudeSensors([np.random.default_rng(100 + k) for k in range(n)], 0.01, 0.02, 0.003, 0.5, 0.2, 0.1)
+
+    sa, sb = sensors(), sensors()
+    out = np.empty((5, n))
+    cols = np.array(SENSE_COLUMNS, dtype=np.int64)
+    for tick, (sp, x) in enumerate(inputs(rng, n, 200)):
+        truth = rng.normal(size=(n, 13))
+        truth[:, SENSE_COLUMNS] = x
+        cmd = a.update(DT, sp[0], sp[1], sp[2], sa.sense(truth))
+        b.sense_update(DT, sp[0].copy(), sp[1].copy(), sp[2].copy(), np.ascontiguousarray(truth.T), cols, sb.bias,
+                       sb.std, sb.draws(), out)
+        for k, v in enumerate((cmd.elevator, cmd.aileron, cmd.throttle, cmd.elevon_left, cmd.elevon_right)):
+            assert same(out[k], v), (tick, k)

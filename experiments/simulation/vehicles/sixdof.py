@@ -2,8 +2,9 @@
 
 Each wing has its sensors (attitude, rates with a bias, baro, pitot, climb rate; one noise stream per
 aircraft id) and its autopilot (autopilot.loops: bank, altitude and airspeed setpoints -> elevons and
-throttle at the control rate), with gains designed from the wing's own trimmed linear model. With
-turbulence from the shared field (``fdm.turbulence``) every wing samples the same air as the
+throttle at the control rate), with gains designed from the wing's own trimmed linear model; the fleet's
+loops run as one compiled call a tick (autopilot.fleet over autopilot.kernels, bit for bit the per-wing
+loops). With turbulence from the shared field (``fdm.turbulence``) every wing samples the same air as the
 kinematic model would, handed to JSBSim's gust vector; ``source: jsbsim`` flies JSBSim's own Dryden.
 """
 
@@ -158,19 +159,24 @@ class SixDofVehicles:
         # among the sensed rows 0-6 (position, velocity, airspeed, roll), which turns their sum non-finite
         if self._failure is None and ((logged[:, 12] > 0.5).any() or (cols[9] <= 0.0).any()
                                       or not math.isfinite(self._sensed[:7].sum())):
-            t = self._tick * self.dt_s
-            for i, (row, state) in enumerate(zip(logged.tolist(), self._states)):
-                r, s = WingLog(*row[:-1], row[-1] > 0.5), WingSense(*state)
-                ac = self.cfg.aircraft[i].id
-                if r.ground_strike:
-                    self._failure = Termination(Status.GROUND_STRIKE, f"aircraft {ac} at t={t:.2f} s")
-                elif r.soc <= 0.0:
-                    self._failure = Termination(Status.BATTERY_EMPTY, f"aircraft {ac} at t={t:.2f} s")
-                elif not all(math.isfinite(v) for v in (s.east_m, s.north_m, s.up_m, s.roll_rad, s.airspeed_mps)):
-                    self._failure = Termination(Status.DIVERGED, f"non-finite state of aircraft {ac} at t={t:.2f} s")
-                else:
-                    continue
-                break
+            self._find_failure(logged)
+
+    def _find_failure(self, logged: np.ndarray) -> None:
+        """The first wing with a strike latch, an empty pack or a non-finite state: the run's termination.
+        logged: the wings' ``log_values()`` (n, 13)."""
+        t = self._tick * self.dt_s
+        for i, (row, state) in enumerate(zip(logged.tolist(), self._states)):
+            r, s = WingLog(*row[:-1], row[-1] > 0.5), WingSense(*state)
+            ac = self.cfg.aircraft[i].id
+            if r.ground_strike:
+                self._failure = Termination(Status.GROUND_STRIKE, f"aircraft {ac} at t={t:.2f} s")
+            elif r.soc <= 0.0:
+                self._failure = Termination(Status.BATTERY_EMPTY, f"aircraft {ac} at t={t:.2f} s")
+            elif not all(math.isfinite(v) for v in (s.east_m, s.north_m, s.up_m, s.roll_rad, s.airspeed_mps)):
+                self._failure = Termination(Status.DIVERGED, f"non-finite state of aircraft {ac} at t={t:.2f} s")
+            else:
+                continue
+            break
 
     def state(self) -> FleetState:
         return self._fleet_state  # its arrays are refreshed in place at every tick
