@@ -33,7 +33,6 @@ from experiments.simulation.streams import Stream, rng_for
 from experiments.simulation.vehicles.base import build_air, check_kind, register_vehicle
 from experiments.simulation.vehicles.design_cache import trimmed_design
 from experiments.simulation.vehicles.sixdof import SIXDOF_VARS, SixDofVehicles
-from fdm.records import FleetState
 
 
 @register_vehicle
@@ -96,26 +95,8 @@ class ArraySixDofVehicles(SixDofVehicles):
                                        s.climb_rate_noise_mps)
         self.fleet = ArrayWings(params, inits, wind_enu_mps=(we, wn, 0.0))
         self.wings = []  # no per-wing JSBSim model: the fleet is one array (self.fleet.fleet)
-        self._rows = self.autopilot.backend == "scalar"
+        self._init_buffers(cfg, [tuple(r) for r in self.fleet.sense().tolist()])  # SixDofVehicles'
         n = self.n
-        # the buffers, views and setpoints of SixDofVehicles (see there)
-        self._sensed = np.zeros((13, n))
-        b = self._sensed
-        self._arr = {"east_m": b[0], "north_m": b[1], "up_m": b[2], "vel_e_mps": b[3], "vel_n_mps": b[4],
-                     "airspeed_mps": b[5], "bank_rad": b[6], "heading_e": np.zeros(n), "heading_n": np.zeros(n)}
-        self._logged = np.zeros((len(self._EXTRA_COLS), n))
-        self._wind = np.zeros((3, n))
-        self._extra = {k: np.zeros(n) for k in {**SIXDOF_VARS, **WIND_VARS}}
-        self._extra.update(zip(self._EXTRA_COLS, self._logged))
-        self._extra.update(zip(("wind_e_mps", "wind_n_mps", "wind_u_mps"), self._wind))
-        self._tick = 0
-        self._failure = None
-        a = self._arr
-        self._fleet_state = FleetState(a["east_m"], a["north_m"], a["up_m"], a["vel_e_mps"], a["vel_n_mps"],
-                                       a["airspeed_mps"], a["heading_e"], a["heading_n"], a["bank_rad"])
-        self._extra["alt_sp_m"][:] = [a.alt_m for a in cfg.aircraft]
-        self._extra["airspeed_sp_mps"][:] = [a.airspeed_mps for a in cfg.aircraft]
-        self._read_all([tuple(r) for r in self.fleet.sense().tolist()])
         # the compiled tick's buffers: the sensed columns of the truth rows, the commands (elevator, aileron,
         # throttle, left, right) and as the wings take them (left, right, duty), the setpoints (bank, altitude,
         # airspeed), whose last two rows the logged setpoints are views of

@@ -104,6 +104,11 @@ class SixDofVehicles:
                                        math.radians(s.rate_bias_dps), s.altitude_noise_m, s.airspeed_noise_mps,
                                        s.climb_rate_noise_mps)
         self.fleet = WingFleet(self.wings)
+        self._init_buffers(cfg, [w.sense() for w in self.wings])
+
+    def _init_buffers(self, cfg, states) -> None:
+        """The fleet state's and the logged extras' buffers (both 6-DOF kinds), then the first reads from
+        ``states`` (every wing's sense() row)."""
         # small fleets: plain floats end to end (numpy's per-call cost dominates 3 wings); big ones: arrays
         self._rows = self.autopilot.backend == "scalar"
         n = self.n
@@ -127,7 +132,7 @@ class SixDofVehicles:
                                        a["airspeed_mps"], a["heading_e"], a["heading_n"], a["bank_rad"])
         self._extra["alt_sp_m"][:] = [a.alt_m for a in cfg.aircraft]
         self._extra["airspeed_sp_mps"][:] = [a.airspeed_mps for a in cfg.aircraft]
-        self._read_all([w.sense() for w in self.wings])
+        self._read_all(states)
 
     def _read_all(self, states) -> None:
         """Every wing's WingSense (rows of its fields, or an (n, 13) array), and the fleet arrays from it."""
