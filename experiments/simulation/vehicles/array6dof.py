@@ -24,14 +24,9 @@ from typing import ClassVar
 
 import numpy as np
 
-from autopilot.design import DesignTargets
-from autopilot.fleet import FleetAutopilot
-from autopilot.loops import TECS, Autopilot
-from autopilot.sensors import SENSE_COLUMNS, AttitudeSensors
+from autopilot.sensors import SENSE_COLUMNS
 from experiments.runfile import WIND_VARS
-from experiments.simulation.streams import Stream, rng_for
-from experiments.simulation.vehicles.base import build_air, check_kind, register_vehicle
-from experiments.simulation.vehicles.design_cache import trimmed_design
+from experiments.simulation.vehicles.base import check_kind, register_vehicle
 from experiments.simulation.vehicles.sixdof import SIXDOF_VARS, SixDofVehicles
 
 
@@ -57,7 +52,6 @@ class ArraySixDofVehicles(SixDofVehicles):
 
     def __init__(self, cfg) -> None:
         from fdm.array6dof_wings import ArrayWings, TwinTurbulenceError
-        from fdm.jsbsim_wing import GeodeticOrigin, WingParams
         from fdm.trim import wing_init
 
         check_kind(type(self), cfg)
@@ -65,35 +59,10 @@ class ArraySixDofVehicles(SixDofVehicles):
             self.check_config(cfg)  # a config built without validation (model_copy) is refused here
         except ValueError as err:
             raise TwinTurbulenceError(str(err)) from None
+        params, designs = self._design(cfg)  # SixDofVehicles': ticks, air, designs, loops, sensors
         j = cfg.jsbsim
-        self.cfg = cfg
-        self.n = len(cfg.aircraft)
-        self.dt_s = self.tick_s(cfg)  # one tick: the control period
-        self.fdm_dt_s = 1.0 / j.fdm_rate_hz
-        self.substeps = int(round(j.fdm_rate_hz / j.control_rate_hz))  # FDM steps per control tick
-        origin = (cfg.origin.lat_deg, cfg.origin.lon_deg, cfg.origin.alt_m)
-        params = WingParams(model=j.aircraft, pack=j.pack, dt_s=self.fdm_dt_s, origin=GeodeticOrigin(*origin),
-                            esc_brake=j.esc_brake)
-        we, wn = cfg.wind.en_mps
-        self.air = build_air(cfg)  # the shared field (None without turbulence)
-        max_bank = math.radians(cfg.guidance.max_bank_deg)
-        targets = DesignTargets(**cfg.autopilot.design_targets(), control_period_s=1.0 / j.control_rate_hz)
-        self.autopilots, self.gains, inits = [], [], []
-        s = cfg.sensors
-        for a in cfg.aircraft:
-            tp, coeffs, gains = trimmed_design(j.aircraft, j.pack, a.airspeed_mps, origin, targets)
-            inits.append(wing_init(tp, a.east_m, a.north_m, a.alt_m, a.heading_rad, soc=j.initial_soc))
-            self.gains.append(gains)
-            tecs = None
-            if cfg.autopilot.vertical == "tecs":
-                tecs = TECS(gains, coeffs.a_v2, targets.altitude_wn, targets.speed_wn)
-            self.autopilots.append(Autopilot(gains, max_bank, tecs))
-        self.autopilot = FleetAutopilot.from_autopilots(self.autopilots)
-        self.sensors = AttitudeSensors([rng_for(cfg.seed, Stream.SENSORS, a.id) for a in cfg.aircraft],  # by id: paired
-                                       math.radians(s.attitude_noise_deg), math.radians(s.rate_noise_dps),
-                                       math.radians(s.rate_bias_dps), s.altitude_noise_m, s.airspeed_noise_mps,
-                                       s.climb_rate_noise_mps)
-        self.fleet = ArrayWings(params, inits, wind_enu_mps=(we, wn, 0.0))
+        inits = [wing_init(tp, a.east_m, a.north_m, a.alt_m, a.heading_rad, soc=j.initial_soc) for a, tp in designs]
+        self.fleet = ArrayWings(params, inits, wind_enu_mps=(*cfg.wind.en_mps, 0.0))
         self.wings = []  # no per-wing JSBSim model: the fleet is one array (self.fleet.fleet)
         self._init_buffers(cfg, [tuple(r) for r in self.fleet.sense().tolist()])  # SixDofVehicles'
         n = self.n

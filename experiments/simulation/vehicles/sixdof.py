@@ -62,10 +62,31 @@ class SixDofVehicles:
 
     def __init__(self, cfg) -> None:
         from fdm.jsbsim_fleet import WingFleet
-        from fdm.jsbsim_wing import GeodeticOrigin, JSBSimWing, Turbulence, WingParams
+        from fdm.jsbsim_wing import JSBSimWing, Turbulence
         from fdm.trim import wing_init
 
         check_kind(type(self), cfg)
+        params, designs = self._design(cfg)
+        j, t = cfg.jsbsim, cfg.wind.turbulence
+        turb = None if t is None or self.air is not None else Turbulence(t.w20_mps, t.severity_index, t.form)
+        self.wings = []  # per wing: its JSBSim model
+        for a, tp in designs:
+            # one JSBSim seed per aircraft id (paired across fleets, as the sensors' streams are), or one for
+            # all when JSBSim's own turbulence is identical (same gusts in time)
+            identical = t is not None and t.correlation == "identical"
+            seq = seed_sequence(cfg.seed, Stream.WING) if identical else seed_sequence(cfg.seed, Stream.WING, a.id)
+            self.wings.append(JSBSimWing(params, wing_init(tp, a.east_m, a.north_m, a.alt_m, a.heading_rad,
+                                                           soc=j.initial_soc),
+                                         seed=int(seq.generate_state(1)[0] % 2**31),
+                                         wind_enu_mps=(*cfg.wind.en_mps, 0.0), turbulence=turb))
+        self.fleet = WingFleet(self.wings)
+        self._init_buffers(cfg, [w.sense() for w in self.wings])
+
+    def _design(self, cfg):
+        """What both 6-DOF kinds build alike: the ticks, the shared air, each wing's trimmed design and its
+        loops, the fleet autopilot and the sensors -> (WingParams, [(aircraft config, its TrimPoint)])."""
+        from fdm.jsbsim_wing import GeodeticOrigin, WingParams
+
         j = cfg.jsbsim
         self.cfg = cfg
         self.n = len(cfg.aircraft)
@@ -75,36 +96,26 @@ class SixDofVehicles:
         origin = (cfg.origin.lat_deg, cfg.origin.lon_deg, cfg.origin.alt_m)
         params = WingParams(model=j.aircraft, pack=j.pack, dt_s=self.fdm_dt_s, origin=GeodeticOrigin(*origin),
                             esc_brake=j.esc_brake)
-        we, wn = cfg.wind.en_mps
-        t = cfg.wind.turbulence
         self.air = build_air(cfg)  # the shared field; JSBSim's own turbulence is off with it
-        turb = None if t is None or self.air is not None else Turbulence(t.w20_mps, t.severity_index, t.form)
         max_bank = math.radians(cfg.guidance.max_bank_deg)
         targets = DesignTargets(**cfg.autopilot.design_targets(), control_period_s=1.0 / j.control_rate_hz)
-        self.wings, self.autopilots, self.gains = [], [], []  # per wing: its JSBSim model, loops, gains
-        s = cfg.sensors
+        self.autopilots, self.gains, designs = [], [], []  # per wing: its loops, gains
         for a in cfg.aircraft:
             tp, coeffs, gains = trimmed_design(j.aircraft, j.pack, a.airspeed_mps, origin, targets)
-            # one JSBSim seed per aircraft id (paired across fleets, as the sensors' streams are), or one for
-            # all when JSBSim's own turbulence is identical (same gusts in time)
-            identical = t is not None and t.correlation == "identical"
-            seq = seed_sequence(cfg.seed, Stream.WING) if identical else seed_sequence(cfg.seed, Stream.WING, a.id)
-            wing = JSBSimWing(params, wing_init(tp, a.east_m, a.north_m, a.alt_m, a.heading_rad, soc=j.initial_soc),
-                              seed=int(seq.generate_state(1)[0] % 2**31), wind_enu_mps=(we, wn, 0.0), turbulence=turb)
-            self.wings.append(wing)
+            designs.append((a, tp))
             self.gains.append(gains)
             tecs = None
             if cfg.autopilot.vertical == "tecs":
                 tecs = TECS(gains, coeffs.a_v2, targets.altitude_wn, targets.speed_wn)
             self.autopilots.append(Autopilot(gains, max_bank, tecs))
-        # the fleet's loops, sensors and wings, each one call per control tick over every wing
+        # the fleet's loops and sensors, each one call per control tick over every wing
         self.autopilot = FleetAutopilot.from_autopilots(self.autopilots)
+        s = cfg.sensors
         self.sensors = AttitudeSensors([rng_for(cfg.seed, Stream.SENSORS, a.id) for a in cfg.aircraft],  # by id: paired
                                        math.radians(s.attitude_noise_deg), math.radians(s.rate_noise_dps),
                                        math.radians(s.rate_bias_dps), s.altitude_noise_m, s.airspeed_noise_mps,
                                        s.climb_rate_noise_mps)
-        self.fleet = WingFleet(self.wings)
-        self._init_buffers(cfg, [w.sense() for w in self.wings])
+        return params, designs
 
     def _init_buffers(self, cfg, states) -> None:
         """The fleet state's and the logged extras' buffers (both 6-DOF kinds), then the first reads from
