@@ -21,6 +21,7 @@ from experiments.simulation.config import ConfigError, load_config
 
 REPO = Path(__file__).resolve().parents[1]
 IMAV = REPO / "experiments" / "configs" / "imav2017.yaml"
+ZAGI = REPO / "experiments" / "configs" / "imav2017_zagi.yaml"
 G = 9.80665
 # every member under aircraft/ that flies imav2017.yaml's gains; wing15_zagi has its own config
 # (configs/imav2017_zagi.yaml: its roll loop and elevon travel differ, the Zagi-based set it flew before), and is
@@ -74,52 +75,146 @@ def p_chi(c, g, targets, v, s: complex) -> complex:
     return r / s + vv / v
 
 
-def closed_form_kd(cfg, margin: float) -> tuple[float, float]:
-    """(kd_auto, w_180) by docs/gain_design.md's formula, evaluated with this file's own P_chi."""
+def own_loop(cfg):
+    """L_1(s) (kd = 1) by docs/gain_design.md's formula, with this file's own P_chi, at complex s."""
     c, g, targets, v = design_of(cfg)
     k_y = 2.0 * cfg.trajectory.radius_m * cfg.guidance.ke
     t_fix, t_lat, t_g = 1.0 / cfg.gps.rate_hz, cfg.gps.latency_s, 1.0 / cfg.guidance.rate_hz
     age = t_lat + t_fix / 2
 
-    def loop(w: float) -> complex:
-        s = 1j * w
+    def loop(s: complex) -> complex:
         h = cmath.exp(-s * t_lat) * (1 - cmath.exp(-s * t_fix)) / (s * t_fix)
         zoh = (1 - cmath.exp(-s * t_g)) / (s * t_g)
         pc = p_chi(c, g, targets, v, s)
         return zoh * (v / G * h * pc + age * cmath.exp(-s * t_g) + v / G * k_y * v * pc / s)
 
+    return loop
+
+
+def closed_form_limit(cfg) -> tuple[float, float]:
+    """(kd_max, w_180) by docs/gain_design.md's formula, evaluated with this file's own P_chi."""
+    loop = own_loop(cfg)
     ws = np.geomspace(0.05, 30.0, 3000)
-    ph = np.unwrap([cmath.phase(loop(w)) for w in ws])
+    ph = np.unwrap([cmath.phase(loop(1j * w)) for w in ws])
     ph -= 2 * math.pi * round(ph[0] / (2 * math.pi) + 0.5)
     top = int(np.argmax(ph))
     k = top + int(np.nonzero(ph[top:] <= -math.pi)[0][0])
     # the crossing to the root: L is real and negative there, its imaginary part changes sign
-    w180 = brentq(lambda w: loop(w).imag, ws[k - 1], ws[k], xtol=1e-12)
-    assert loop(w180).real < 0.0
-    return 1.0 / (margin * abs(loop(w180))), w180
+    w180 = brentq(lambda w: loop(1j * w).imag, ws[k - 1], ws[k], xtol=1e-12)
+    assert loop(1j * w180).real < 0.0
+    return 1.0 / abs(loop(1j * w180)), w180
 
 
-@pytest.mark.parametrize("name, extra", [(m, ()) for m in FAMILY + ("wing15_zagi",)]
-                         + [("wing15_heavy", ("autopilot.yaw_damper_fraction=0.5",)),
-                            ("wing15", ("gps.rate_hz=10", "trajectory.radius_m=45"))])
-def test_rule_is_its_closed_form_on_every_member(name, extra):
-    cfg = member(name, *extra)
+CASES = ([(m, ()) for m in FAMILY + ("wing15_zagi",)]
+         + [("wing15_heavy", ("autopilot.yaw_damper_fraction=0.5",)),
+            ("wing15_wl08", ("autopilot.yaw_damper_fraction=0.5",)),
+            ("wing15", ("gps.rate_hz=10", "trajectory.radius_m=45"))])
+
+
+def case(name, extra):
+    if name == "wing15_zagi":
+        return load_config(ZAGI, list(extra))
+    return member(name, *extra)
+
+
+@pytest.mark.parametrize("name, extra", CASES)
+def test_gain_limit_is_its_closed_form_on_every_member(name, extra):
+    cfg = case(name, extra)
     d = gain_design.auto_kd(cfg)
-    kd, w180 = closed_form_kd(cfg, gain_design.GAIN_MARGIN)
+    kd_max, w180 = closed_form_limit(cfg)
     assert d.w180_rps == pytest.approx(w180, rel=2e-3)
-    assert d.kd == pytest.approx(kd, rel=2e-3)
-    assert d.kd_max == pytest.approx(gain_design.GAIN_MARGIN * d.kd, rel=1e-12)
+    assert d.kd_max == pytest.approx(kd_max, rel=2e-3)
 
 
-def test_rule_gives_the_shipped_gain_on_the_reference_wing_and_less_where_the_dutch_roll_is_weak():
-    kd = {m: gain_design.auto_kd(member(m)).kd for m in FAMILY}
+class OwnDutchRoll:
+    """The closed-loop dutch roll found here: at a small kd, started from the eigenvalue of this file's
+    state-space model (truth navigation, Pade hold) between 1 and 6 rad/s, the least damped; solved on the
+    whole loop (1 / L_1(s) + kd = 0, secant iterations) and followed in kd steps of STEP from there."""
+
+    STEP = 0.02
+
+    def __init__(self, cfg):
+        self.loop = own_loop(cfg)
+        kd0 = self.STEP
+        ev = [z for z in closed_loop_eigenvalues(cfg, kd0) if 1.0 < z.imag < 6.0]
+        self.kds, self.poles = [kd0], [self.solve(kd0, min(ev, key=lambda z: -z.real / abs(z)))]
+
+    def solve(self, kd: float, start: complex) -> complex:
+        from scipy.optimize import newton
+
+        s = newton(lambda s: 1.0 / self.loop(s) + kd, start, tol=1e-12, maxiter=100)
+        assert abs(1.0 / self.loop(s) + kd) < 1e-9 * kd and abs(s - start) < 0.5
+        return s
+
+    def __call__(self, kd: float) -> complex:
+        while self.kds[-1] < kd:  # extend the branch
+            self.kds.append(self.kds[-1] + self.STEP)
+            self.poles.append(self.solve(self.kds[-1], self.poles[-1]))
+        i = max(0, int(np.searchsorted(self.kds, kd)) - 1)
+        return self.solve(kd, self.poles[i])
+
+
+def zeta(s: complex) -> float:
+    return -s.real / abs(s)
+
+
+@pytest.mark.parametrize("name, extra", CASES)
+def test_rule_is_the_onset_of_the_closed_loop_dutch_roll_found_here(name, extra):
+    """kd_auto = kd_onset / ONSET_MARGIN, kd_onset the gain at which the closed-loop dutch roll's damping
+    falls to ZETA_ONSET (from above), recomputed with this file's P_chi, eigenvalues and root finder; where
+    no kd reaches it, the best-damped gain over the margin."""
+    from scipy.optimize import minimize_scalar
+
+    cfg = case(name, extra)
+    d = gain_design.auto_kd(cfg)
+    branch = OwnDutchRoll(cfg)
+    z = lambda kd: zeta(branch(kd))  # noqa: E731
+    # the branch that goes unstable at kd_max is the dutch roll's (its damping 0 there)
+    assert abs(z(d.kd_max)) < 2e-3
+    peak = minimize_scalar(lambda kd: -z(kd), bounds=(0.02, 0.9 * d.kd_max), method="bounded",
+                           options={"xatol": 1e-5})
+    assert -peak.fun == pytest.approx(d.zeta_peak, abs=1e-4)
+    if d.feasible:
+        onset = brentq(lambda kd: z(kd) - gain_design.ZETA_ONSET, peak.x, d.kd_max, xtol=1e-9)
+        assert d.kd_onset == pytest.approx(onset, rel=1e-4)
+        assert d.kd == pytest.approx(onset / gain_design.ONSET_MARGIN, rel=1e-4)
+        assert z(d.kd) >= gain_design.ZETA_ONSET
+    else:
+        assert -peak.fun < gain_design.ZETA_ONSET
+        assert d.kd_peak == pytest.approx(peak.x, rel=2e-2)  # a flat maximum: its place to 2 %
+        assert d.kd == pytest.approx(d.kd_peak / gain_design.ONSET_MARGIN, rel=1e-12)
+
+
+def test_rule_gives_the_shipped_gain_on_the_reference_wing_and_the_damper_where_the_dutch_roll_is_weak():
+    designs = {m: gain_design.lateral_design(member(m)) for m in FAMILY}
+    kd = {m: d.kd for m, (d, _) in designs.items()}
     # the margin is the shipped gain's on wing15 (0.6) to two figures
     assert kd["wing15"] == pytest.approx(0.6, abs=0.01)
-    # the two members whose closed roll loop leaves the least damped dutch roll get the two lowest gains
-    zeta = {m: gain_design.auto_kd(member(m)).dutch_roll_zeta for m in FAMILY}
-    assert set(sorted(kd, key=kd.get)[:2]) == {"wing15_wl08", "wing15_heavy"} == set(sorted(zeta, key=zeta.get)[:2])
-    assert max(kd["wing15_wl08"], kd["wing15_heavy"]) < 0.4  # where the family study saw them fly
+    # the two members whose closed roll loop leaves the least damped dutch roll are the two on which no kd
+    # keeps it at the onset's damping, and the two the rule gives the yaw damper
+    zeta0 = {m: gain_design.auto_kd(member(m)).dutch_roll_zeta for m in FAMILY}
+    weak = {m for m in FAMILY if not gain_design.auto_kd(member(m)).feasible}
+    assert weak == {"wing15_wl08", "wing15_heavy"} == set(sorted(zeta0, key=zeta0.get)[:2])
+    for m, (d, cfg) in designs.items():
+        assert cfg.autopilot.yaw_damper_fraction == (gain_design.YAW_DAMPER_FRACTION if m in weak else 0.0), m
+        assert d.feasible and d.yaw_damper == (m in weak), m
+    # with it, both get a gain at which the path loop converges in the paper's time (0.4 and up: 42 s or less)
+    assert min(kd["wing15_wl08"], kd["wing15_heavy"]) > 0.45
     assert kd["wing15_wl20"] > kd["wing15"]  # the large winglets: the best damped dutch roll
+
+
+def test_the_configs_own_damper_setting_stands_and_a_warning_says_no_kd_keeps_the_dutch_roll_damped():
+    cfg = member("wing15_heavy", "autopilot.yaw_damper_fraction=0.0")
+    with pytest.warns(UserWarning, match="guidance.kd: auto: wing15_heavy's closed-loop dutch roll stays below"):
+        out = gain_design.resolve_kd(member("wing15_heavy", "autopilot.yaw_damper_fraction=0.0", "guidance.kd=auto"))
+    d = gain_design.auto_kd(cfg)
+    assert out.autopilot.yaw_damper_fraction == 0.0 and out.guidance.kd == d.kd
+    assert not d.feasible and d.kd == pytest.approx(d.kd_peak / gain_design.ONSET_MARGIN)
+    # a fraction the config sets is flown as it is, and the design is made with it
+    cfg = member("wing15_heavy", "autopilot.yaw_damper_fraction=0.3", "guidance.kd=auto")
+    out = gain_design.resolve_kd(cfg)
+    assert out.autopilot.yaw_damper_fraction == 0.3
+    assert out.guidance.kd == gain_design.auto_kd(member("wing15_heavy", "autopilot.yaw_damper_fraction=0.3")).kd
 
 
 def closed_loop_eigenvalues(cfg, kd: float) -> np.ndarray:
@@ -210,8 +305,12 @@ def test_kinematic_run_flies_the_airframes_gain_and_records_it(tmp_path):
     out = tmp_path / "run"
     assert main(["run", str(IMAV), "--out", str(out), "--quiet", "--no-plots", "--set", "guidance.kd=auto",
                  "--set", "jsbsim.aircraft=wing15_heavy", "--set", "duration_s=25"]) == 0
-    want = gain_design.auto_kd(member("wing15_heavy")).kd
-    assert yaml.safe_load((out / "config.yaml").read_text())["guidance"]["kd"] == want
+    design, flown = gain_design.lateral_design(member("wing15_heavy"))
+    want = design.kd
+    written = yaml.safe_load((out / "config.yaml").read_text())
+    assert written["guidance"]["kd"] == want
+    # the design's yaw damper is in the config too (the kinematic model has no autopilot; its 6-DOF twin flies it)
+    assert written["autopilot"]["yaw_damper_fraction"] == flown.autopilot.yaw_damper_fraction == 0.5
     s = json.loads((out / "summary.json").read_text())
     assert s["kd_used"] == want and s["model"] == "kinematic"
     assert want != gain_design.auto_kd(member("wing15")).kd
@@ -225,30 +324,27 @@ def test_sweep_resolves_auto_per_airframe(tmp_path):
                                     "parameters": {"jsbsim.aircraft": ["wing15", "wing15_wl08"],
                                                    "guidance.kd": ["auto"]}}))
     sw = load_sweep(spec)
-    got = {yaml.safe_load(r.config_yaml)["jsbsim"]["aircraft"]: yaml.safe_load(r.config_yaml)["guidance"]["kd"]
-           for r in sw.runs}
-    assert got == {m: gain_design.auto_kd(member(m)).kd for m in ("wing15", "wing15_wl08")}
+    got = {}
+    for r in sw.runs:
+        c = yaml.safe_load(r.config_yaml)
+        got[c["jsbsim"]["aircraft"]] = (c["guidance"]["kd"], c["autopilot"]["yaw_damper_fraction"])
+    want = {}
+    for m in ("wing15", "wing15_wl08"):
+        d, flown = gain_design.lateral_design(member(m))
+        want[m] = (d.kd, flown.autopilot.yaw_damper_fraction)
+    assert got == want and got["wing15_wl08"][1] == 0.5 and got["wing15"][1] == 0.0
 
 
 # --- the target: every member converges on the 6-DOF wing with the designed gain -------------------
 
 SLOW_DURATION_S = 90.0  # engage at 20 s (the config's): 70 s after it, 25 s beyond the 45 s target
 TARGET_S = 45.0
-# wing15_heavy misses it: kd auto 0.316 converges in 55.7 s (seed 2017; 64.2-83.3 s on seeds 1-3), and no kd
-# reaches 45 s on it (0.3: 66.7-104.6 s; 0.4 and above: the bank's limit cycle, 1 seed of 3 converges at 0.4,
-# none at 0.5). What does reach it is the yaw damper (autopilot.yaw_damper_fraction 0.5 at kd 0.6:
-# 27.1-36.4 s), an autopilot setting, not the guidance gain's (docs/gain_design.md). Strict: if it ever
-# converges in time this fails, and the mark must go.
-HEAVY = pytest.mark.xfail(strict=True,
-                          reason="no guidance gain converges wing15_heavy within 45 s; docs/gain_design.md")
-
-
-ZAGI = REPO / "experiments" / "configs" / "imav2017_zagi.yaml"
+# measured (150 s, seeds 1-11 and 2017; docs/gain_design.md): wl08 and heavy, with the damper the rule gives
+# them, converge in 37-41 s; the others in 27.5-38.3 s
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", [pytest.param(m, marks=HEAVY) if m == "wing15_heavy" else m for m in FAMILY]
-                         + ["wing15_zagi"])
+@pytest.mark.parametrize("name", [*FAMILY, "wing15_zagi"])
 def test_imav2017_with_kd_auto_converges_within_45_s_on_jsbsim(tmp_path, name):
     """Every member under aircraft/: the family on imav2017.yaml, the Zagi-based set on its own gains'
     config (imav2017_zagi.yaml: roll loop 10 rad/s, the full elevon travel), each with kd auto."""
@@ -258,8 +354,10 @@ def test_imav2017_with_kd_auto_converges_within_45_s_on_jsbsim(tmp_path, name):
                  "--set", f"jsbsim.aircraft={name}", "--set", "guidance.kd=auto",
                  "--set", f"duration_s={SLOW_DURATION_S}"])
     s = json.loads((out / "summary.json").read_text())
-    assert s["kd_used"] == gain_design.auto_kd(load_config(config, [f"jsbsim.aircraft={name}"])).kd
-    assert yaml.safe_load((out / "config.yaml").read_text())["guidance"]["kd"] == s["kd_used"]
+    design, flown = gain_design.lateral_design(load_config(config, [f"jsbsim.aircraft={name}"]))
+    written = yaml.safe_load((out / "config.yaml").read_text())
+    assert s["kd_used"] == design.kd == written["guidance"]["kd"]
+    assert written["autopilot"]["yaw_damper_fraction"] == flown.autopilot.yaw_damper_fraction
     assert code == 0 and s["status"] == "ok" and s["model"] == "jsbsim"
     assert s["convergence_time_s"] is not None and s["convergence_time_s"] <= TARGET_S, (s["convergence_time_s"],
                                                                                            s["convergence_note"])

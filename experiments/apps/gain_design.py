@@ -25,31 +25,42 @@ kd a pure gain in front of the whole of it:
 
 At low frequency L ~ kd (s + k_y V) / s^2 (the path loop: s^2 + kd s + kd k_y V, stable for any kd);
 above it the phase falls through -180 deg at w_180, near the closed-loop dutch roll, where the lightly
-damped pair lifts |L|. kd_max = 1 / |L_1(j w_180)| (L_1: L at kd = 1) puts a closed-loop pole on the
-imaginary axis, and the rule keeps a fixed gain margin to it:
+damped pair lifts |L|. kd_max = 1 / |L_1(j w_180)| (L_1: L at kd = 1) puts that pair on the imaginary axis.
 
-    kd_auto = kd_max / GAIN_MARGIN
+The rule follows the dutch-roll pair of the closed course loop, the root of 1 + kd L(s) = 0 that starts at
+the closed roll loop's dutch roll at kd = 0 (exact delays: L is analytic off its poles), and reads its
+damping zeta_cl(kd). The 6-DOF wing leaves the paper's circle in a large-amplitude limit cycle at the
+dutch-roll frequency (stall, saturated elevons) once zeta_cl falls to about ZETA_ONSET; the rule keeps a
+margin in gain below that onset:
 
-GAIN_MARGIN (5.2, 14.3 dB) is the one calibrated figure: the margin the shipped kd 0.6 has on the reference
-wing. The 6-DOF wing breaks in a large-amplitude limit cycle (stall, saturated elevons) at kd_max / 3-5.5 on
-every member measured, well before the small-signal limit, so the textbook 6 dB would not do; the linear
-margin ranks and scales the airframes, the reference sets the level (docs/gain_design.md).
+    kd_onset = the largest kd with zeta_cl(kd) >= ZETA_ONSET,   kd_auto = kd_onset / ONSET_MARGIN
+
+Both figures come from the reference wing (wing15 flies at kd 0.8 and breaks at 0.9: zeta_cl 0.224 at 0.85;
+its shipped, flight-tested kd 0.6 is 0.85 / 1.42). Where zeta_cl stays below ZETA_ONSET at every kd (the
+two members with the weakest dutch roll), no course gain keeps the pair damped enough: ``resolve_kd`` then
+turns the yaw damper on (``autopilot.yaw_damper_fraction`` YAW_DAMPER_FRACTION, unless the config sets the
+fraction itself) and designs kd with it. Where it still cannot, kd_auto = kd_peak / ONSET_MARGIN, kd_peak
+the gain of the best-damped pair (docs/gain_design.md).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from fdm.earth import G0_MPS2
 
 AUTO = "auto"
-# the linear gain margin the shipped, flight-tested kd 0.6 has on the reference wing (wing15, imav2017: kd_max
-# 3.11 1/s, 14.3 dB), to two figures; the textbook 6 dB (2) is not enough on the 6-DOF wing (docs/gain_design.md)
-GAIN_MARGIN = 5.2
+# the closed-loop dutch roll's damping at which the 6-DOF reference wing's limit cycle sets in: wing15 on
+# imav2017 flies at kd 0.8 and breaks at 0.9 (150 s on jsbsim); zeta_cl at the bracket's middle, 0.85
+ZETA_ONSET = 0.224
+# the shipped, flight-tested kd 0.6 on the reference wing against that onset (0.85 / 0.6), to two figures
+ONSET_MARGIN = 1.42
+# the yaw damper the rule turns on where no kd keeps the dutch roll above ZETA_ONSET: the design's fraction
+# of the damping-optimal gain (autopilot.design.DesignTargets.yaw_damper_fraction: a gain margin of 2)
+YAW_DAMPER_FRACTION = 0.5
 
 
 @dataclass(frozen=True)
@@ -76,11 +87,21 @@ class CourseLoop:
 @dataclass(frozen=True)
 class KdDesign:
     kd: float  # kd_auto, 1/s
+    kd_onset: float  # the largest kd with zeta_cl >= ZETA_ONSET, 1/s (nan: none)
+    kd_peak: float  # the kd of the best-damped closed-loop dutch roll, 1/s
+    zeta_peak: float  # its damping
+    zeta_at_kd: float  # zeta_cl at kd_auto
     kd_max: float  # the gain at which the loop goes unstable, 1/s
     w180_rps: float  # the phase crossover, rad/s
     dutch_roll_wn_rps: float  # the closed roll loop's dutch roll (kd = 0)
     dutch_roll_zeta: float
     phase_margin_deg: float  # at kd_auto
+    yaw_damper: bool  # the roll loop it was designed with has the yaw damper on
+
+    @property
+    def feasible(self) -> bool:
+        """Some kd keeps the closed-loop dutch roll's damping at ZETA_ONSET."""
+        return math.isfinite(self.kd_onset)
 
     def as_dict(self) -> dict:
         return {k: float(getattr(self, k)) for k in self.__dataclass_fields__}
@@ -125,13 +146,12 @@ def _hold(s, period_s: float):
     return (1.0 - np.exp(-s * period_s)) / (s * period_s)
 
 
-def loop_response(c: CourseLoop, w_rps) -> np.ndarray:
-    """L_1(j w): the course loop's return ratio at kd = 1 (module docstring)."""
+def loop_at(c: CourseLoop, s) -> np.ndarray:
+    """L_1(s): the course loop's return ratio at kd = 1 (module docstring), at complex s (any shape)."""
     A, B, C = inner_state_space(c)
-    w = np.atleast_1d(np.asarray(w_rps, dtype=float))
-    s = 1j * w
+    s = np.atleast_1d(np.asarray(s, dtype=complex))
     eye = np.eye(A.shape[0])
-    p_chi = np.array([C @ np.linalg.solve(si * eye - A, B) for si in s])
+    p_chi = np.array([C @ np.linalg.solve(si * eye - A, B) for si in s.ravel()]).reshape(s.shape)
     vg = c.airspeed_mps / G0_MPS2
     zoh = _hold(s, c.guidance_period_s)
     if c.fix_period_s > 0.0:
@@ -144,8 +164,85 @@ def loop_response(c: CourseLoop, w_rps) -> np.ndarray:
     return zoh * (vg * h * p_chi + predicted + vg * c.k_y_per_m * c.airspeed_mps * p_chi / s)
 
 
-def design_kd(c: CourseLoop, gain_margin: float = GAIN_MARGIN) -> KdDesign:
-    """kd_auto = kd_max / gain_margin, kd_max = 1 / |L_1(j w_180)| at the phase crossover above the path loop."""
+def loop_response(c: CourseLoop, w_rps) -> np.ndarray:
+    """L_1(j w) at real frequencies w (rad/s)."""
+    return loop_at(c, 1j * np.atleast_1d(np.asarray(w_rps, dtype=float)))
+
+
+def closed_loop_pole(c: CourseLoop, kd: float, s0: complex) -> complex:
+    """The root of 1 + kd L_1(s) = 0 nearest s0 (Newton on 1 / L_1(s) + kd, which is analytic there)."""
+    s = complex(s0)
+    for _ in range(50):
+        h = 1e-7 * (1.0 + abs(s))
+        f0 = 1.0 / loop_at(c, s)[0] + kd
+        df = (1.0 / loop_at(c, s + h)[0] - 1.0 / loop_at(c, s - h)[0]) / (2.0 * h)
+        step = f0 / df
+        s -= step
+        if abs(step) < 1e-11 * (1.0 + abs(s)):
+            return s
+    raise ArithmeticError(f"the closed-loop dutch roll at kd {kd:g} did not converge")
+
+
+def _zeta(s: complex) -> float:
+    return float(-s.real / abs(s))
+
+
+def dutch_roll_branch(c: CourseLoop, kd_to: float, steps: int = 240) -> tuple[np.ndarray, np.ndarray]:
+    """(kd, pole): the closed-loop dutch roll followed from the closed roll loop's (kd = 0) up to kd_to in
+    equal steps, each Newton started from the last pole (the branch is continuous in kd)."""
+    wn, zeta = dutch_roll(c)
+    if not math.isfinite(wn):
+        raise ValueError("the closed roll loop has no dutch-roll pair to follow")
+    s = complex(-zeta * wn, wn * math.sqrt(max(0.0, 1.0 - zeta * zeta)))
+    kds = np.linspace(0.0, kd_to, steps + 1)
+    poles = [s]
+    for kd in kds[1:]:
+        s = closed_loop_pole(c, float(kd), s)
+        poles.append(s)
+    return kds, np.array(poles)
+
+
+def design_kd(c: CourseLoop, zeta_onset: float = ZETA_ONSET, margin: float = ONSET_MARGIN) -> KdDesign:
+    """kd_auto = kd_onset / margin: kd_onset the largest kd at which the closed-loop dutch roll is still damped
+    at zeta_onset (module docstring); where none is, kd_peak / margin (``KdDesign.feasible`` False)."""
+    from scipy.optimize import brentq, minimize_scalar
+
+    w180, kd_max = gain_limit(c)
+    kds, poles = dutch_roll_branch(c, kd_max)
+    zetas = np.array([_zeta(p) for p in poles])
+    i = int(np.argmax(zetas))  # the best-damped pair: refined between its neighbours on the branch
+    lo, hi = kds[max(i - 1, 0)], kds[min(i + 1, len(kds) - 1)]
+    start = poles[max(i - 1, 0)]
+    peak = minimize_scalar(lambda k: -_zeta(closed_loop_pole(c, k, start)), bounds=(lo, hi), method="bounded",
+                           options={"xatol": 1e-6})
+    kd_peak, zeta_peak = float(peak.x), float(-peak.fun)
+    above = np.nonzero(zetas >= zeta_onset)[0]
+    if above.size and above[-1] + 1 < len(kds):
+        j = int(above[-1])
+        kd_onset = float(brentq(lambda k: _zeta(closed_loop_pole(c, k, poles[j])) - zeta_onset, kds[j], kds[j + 1],
+                                xtol=1e-9))
+        kd = kd_onset / margin
+    else:
+        kd_onset, kd = math.nan, kd_peak / margin
+    near = int(np.argmin(np.abs(kds - kd)))
+    zeta_at = _zeta(closed_loop_pole(c, kd, poles[near]))
+    # phase margin at kd: the highest crossover of |kd L_1| = 1 below w_180
+    w = np.geomspace(0.02, w180, 3000)
+    L = loop_response(c, w)
+    ph = np.unwrap(np.angle(L))
+    ph -= 2.0 * math.pi * round(ph[0] / (2.0 * math.pi) + 0.5)
+    m = kd * np.abs(L)
+    cross = np.nonzero((m[:-1] >= 1.0) & (m[1:] < 1.0))[0]
+    pm = float(math.degrees(math.pi + ph[cross[-1]])) if cross.size else float("nan")
+    wn, zeta = dutch_roll(c)
+    return KdDesign(kd=kd, kd_onset=kd_onset, kd_peak=kd_peak, zeta_peak=zeta_peak, zeta_at_kd=zeta_at,
+                    kd_max=kd_max, w180_rps=w180, dutch_roll_wn_rps=wn, dutch_roll_zeta=zeta,
+                    phase_margin_deg=pm, yaw_damper=c.roll_kr > 0.0)
+
+
+def gain_limit(c: CourseLoop) -> tuple[float, float]:
+    """(w_180, kd_max): the phase crossover above the path loop and kd_max = 1 / |L_1(j w_180)|, the gain
+    at which the dutch-roll pair reaches the imaginary axis."""
     w = np.geomspace(0.02, 60.0, 6000)
     L = loop_response(c, w)
     ph = np.unwrap(np.angle(L))
@@ -159,16 +256,7 @@ def design_kd(c: CourseLoop, gain_margin: float = GAIN_MARGIN) -> KdDesign:
     f = (ph[k - 1] + math.pi) / (ph[k - 1] - ph[k])
     lw = math.log(w[k - 1]) + f * (math.log(w[k]) - math.log(w[k - 1]))
     w180 = math.exp(lw)
-    mag = float(abs(loop_response(c, w180)[0]))
-    kd_max = 1.0 / mag
-    kd = kd_max / gain_margin
-    # phase margin at kd: the highest crossover of |kd L_1| = 1 below w_180
-    m = kd * np.abs(L[:k])
-    cross = np.nonzero((m[:-1] >= 1.0) & (m[1:] < 1.0))[0]
-    pm = float(math.degrees(math.pi + ph[cross[-1]])) if cross.size else float("nan")
-    wn, zeta = dutch_roll(c)
-    return KdDesign(kd=kd, kd_max=kd_max, w180_rps=w180, dutch_roll_wn_rps=wn, dutch_roll_zeta=zeta,
-                    phase_margin_deg=pm)
+    return w180, 1.0 / float(abs(loop_response(c, w180)[0]))
 
 
 def dutch_roll(c: CourseLoop) -> tuple[float, float]:
@@ -218,29 +306,59 @@ def course_loop(cfg, airspeed_mps: float | None = None) -> CourseLoop:
 _memo: dict = {}
 
 
-def auto_kd(cfg) -> KdDesign:
-    """The design for cfg's airframe and fleet: the smallest kd_auto over the fleet's airspeeds (memoised)."""
+def _designs(cfg) -> list[KdDesign]:
     designs = []
     for v in sorted({a.airspeed_mps for a in cfg.aircraft}):
         c = course_loop(cfg, v)
         if c not in _memo:
             _memo[c] = design_kd(c)
         designs.append(_memo[c])
-    return min(designs, key=lambda d: d.kd)
+    return designs
+
+
+def auto_kd(cfg) -> KdDesign:
+    """The design for cfg's airframe and roll loop as cfg sets it, over the fleet's airspeeds: the one with
+    the smallest kd_auto (memoised). ``lateral_design`` is what ``guidance.kd: auto`` flies."""
+    return min(_designs(cfg), key=lambda d: d.kd)
+
+
+def lateral_design(cfg, allow_damper: bool | None = None):
+    """(design, cfg'): what ``guidance.kd: auto`` flies. cfg' is cfg, or, where no kd keeps the closed-loop
+    dutch roll at ZETA_ONSET at some airspeed of the fleet and the damper may be turned on, cfg with
+    ``autopilot.yaw_damper_fraction`` YAW_DAMPER_FRACTION; the design is ``auto_kd(cfg')``. allow_damper
+    None: only when the config leaves the fraction at its default (off, not written in the config)."""
+    designs = _designs(cfg)
+    ap = cfg.autopilot
+    if allow_damper is None:
+        allow_damper = "yaw_damper_fraction" not in ap.model_fields_set
+    if all(d.feasible for d in designs) or not allow_damper or ap.yaw_damper_fraction > 0.0:
+        return min(designs, key=lambda d: d.kd), cfg
+    damped = cfg.model_copy(update={"autopilot": ap.model_copy(update={"yaw_damper_fraction": YAW_DAMPER_FRACTION})})
+    return auto_kd(damped), damped
 
 
 def resolve_kd(cfg):
-    """cfg with ``guidance.kd: auto`` replaced by ``auto_kd``'s gain (every model: the kinematic one takes
-    the airframe named by jsbsim.aircraft); cfg itself when kd is a number."""
+    """cfg with ``guidance.kd: auto`` replaced by ``lateral_design``'s gain, and the yaw damper turned on
+    where it turns it on (every model: the kinematic one takes the airframe named by jsbsim.aircraft; its
+    6-DOF counterpart flies the damper); cfg itself when kd is a number. Where no kd keeps the dutch roll
+    damped and the config's damper setting stands, a warning says so."""
     if cfg.guidance.kd != AUTO:
         return cfg
     if cfg.guidance.field != "implicit":
         from experiments.simulation.config import ConfigError
 
         raise ConfigError("guidance.kd: auto is designed for the implicit field (guidance.field implicit)")
-    kd = auto_kd(cfg).kd
-    return cfg.model_copy(update={"guidance": cfg.guidance.model_copy(update={"kd": kd})})
+    design, cfg = lateral_design(cfg)
+    if not design.feasible:
+        import warnings
+
+        warnings.warn(f"guidance.kd: auto: {cfg.jsbsim.aircraft}'s closed-loop dutch roll stays below damping "
+                      f"{ZETA_ONSET} at every kd with autopilot.yaw_damper_fraction {cfg.autopilot.yaw_damper_fraction:g};"
+                      f" kd {design.kd:.3g} is its best-damped gain over {ONSET_MARGIN} (docs/gain_design.md)",
+                      stacklevel=2)
+    return cfg.model_copy(update={"guidance": cfg.guidance.model_copy(update={"kd": design.kd})})
 
 
-__all__ = ["AUTO", "GAIN_MARGIN", "CourseLoop", "KdDesign", "auto_kd", "course_loop", "design_kd", "dutch_roll",
-           "inner_state_space", "loop_response", "resolve_kd"]
+__all__ = ["AUTO", "ONSET_MARGIN", "YAW_DAMPER_FRACTION", "ZETA_ONSET", "CourseLoop", "KdDesign", "auto_kd",
+           "closed_loop_pole", "course_loop", "design_kd", "dutch_roll", "dutch_roll_branch", "gain_limit",
+           "inner_state_space", "lateral_design", "loop_at", "loop_response", "resolve_kd"]

@@ -240,23 +240,48 @@ def map_dataset(study: StudyMap, rows: list[dict]):
     data["run_id"] = (MAP_KEYS, run_id.astype(str), {"long_name": "the run's folder under runs/"})
     ds = xr.Dataset(data, coords={k: (k, v.astype(str) if v.dtype == object else v) for k, v in coords.items()})
     ds.attrs.update({"map_file": study.path.read_text(), "six_dof_model": SIX, "within_fraction": WITHIN,
-                     "kd_auto_json": json.dumps(kd_auto(study))})
+                     "kd_auto_json": json.dumps(kd_auto(study)),
+                     "kd_auto_damper_json": json.dumps(kd_auto_damper(study))})
     return ds
 
 
-def kd_auto(study: StudyMap) -> dict[str, float | None]:
-    """The gain ``guidance.kd: auto`` designs for each airframe in the map's base scenario (None where the
-    design cannot be made)."""
-    from experiments.apps.gain_design import auto_kd
-
+def _base_configs(study: StudyMap) -> dict:
+    """Each airframe's map config (its 6-DOF run's) with guidance.kd auto and the autopilot as the map flies it."""
     out = {}
     for a in study.airframes:
         run = next(r for r in study.sweep.runs if r.parameters["airframe"] == a and r.parameters["model"] == SIX)
-        cfg = parse_config(yaml.safe_load(run.config_yaml))
+        out[a] = parse_config(yaml.safe_load(run.config_yaml))
+    return out
+
+
+def kd_auto(study: StudyMap) -> dict[str, float | None]:
+    """The gain ``guidance.kd: auto`` designs for each airframe in the map's base scenario, on the map's
+    autopilot (None where the design cannot be made). Where the rule would turn the yaw damper on
+    (``kd_auto_damper``), this is its gain without it, the one the map's own rows can be read against."""
+    from experiments.apps.gain_design import auto_kd
+
+    out = {}
+    for a, cfg in _base_configs(study).items():
         try:
             out[a] = round(float(auto_kd(cfg).kd), 4)
         except Exception:  # noqa: BLE001 - a design that does not close: the map says so, it still draws
             out[a] = None
+    return out
+
+
+def kd_auto_damper(study: StudyMap) -> dict[str, float | None]:
+    """Where the map's airframes fly without the yaw damper and no kd keeps their dutch roll damped: the
+    gain ``guidance.kd: auto`` flies with the damper it turns on (off this map's autopilot); None elsewhere."""
+    from experiments.apps.gain_design import lateral_design
+
+    out = {}
+    for a, cfg in _base_configs(study).items():
+        try:
+            d, flown = lateral_design(cfg, allow_damper=cfg.autopilot.yaw_damper_fraction == 0.0)
+        except Exception:  # noqa: BLE001 - as kd_auto
+            out[a] = None
+            continue
+        out[a] = round(float(d.kd), 4) if flown is not cfg else None
     return out
 
 
@@ -390,6 +415,7 @@ def _fmt_pct(q) -> str:
 def map_markdown(study: StudyMap, ds, cs: list[Cell], wall_s: float | None = None) -> str:
     spec = study.spec
     kd_auto_ = json.loads(ds.attrs["kd_auto_json"])
+    damped = json.loads(ds.attrs.get("kd_auto_damper_json", "{}"))
     n_hold = sum(c.holds for c in cs)
     fails = [c for c in cs if c.six_converged < c.n]
     models = ", ".join(str(m) for m in ds.model.values)
@@ -420,8 +446,11 @@ def map_markdown(study: StudyMap, ds, cs: list[Cell], wall_s: float | None = Non
         mine = [c for c in cs if c.airframe == a]
         per_wind = "; ".join(f"{w:g}: " + (",".join(f"{c.kd:g}" for c in mine if c.wind_mps == w and c.holds) or "none")
                              for w in spec.wind_mps)
-        k = kd_auto_.get(a)
-        lines.append(f"| {a} | {'-' if k is None else f'{k:.3f}'} | {sum(c.holds for c in mine)}/{len(mine)} | {per_wind} |")
+        k, kdd = kd_auto_.get(a), damped.get(a)
+        shown = "-" if k is None else f"{k:.3f}"
+        if kdd is not None:  # the rule flies this airframe with the yaw damper, which the map does not
+            shown = f"{kdd:.3f} with the yaw damper (off this map; without it no kd keeps the dutch roll damped: {shown})"
+        lines.append(f"| {a} | {shown} | {sum(c.holds for c in mine)}/{len(mine)} | {per_wind} |")
     lines += ["", "## Every cell", "",
               f"| airframe | wind (m/s) | kd (1/s) | {SIX} time (s) | kinematic time (s) | time error | {SIX} band (deg)"
               f" | kinematic band (deg) | band error | steady bias 6-DOF / kin (deg) | max bank 6-DOF (deg) |"
