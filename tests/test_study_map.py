@@ -201,3 +201,43 @@ def test_the_cell_docs_study_states_is_re_flown(tmp_path):
     assert round(100 * c.error[0]) == err
     assert abs(math.degrees(c.band_six_rad[0]) - band_six) <= 0.05 + 1e-9
     assert abs(math.degrees(c.band_kin_rad[0]) - band_kin) <= 0.05 + 1e-9
+
+
+def test_the_kd_auto_map_flies_the_rules_designs():
+    """experiments/sweeps/study_map_kd_auto.yaml writes out the gains and yaw dampers guidance.kd: auto designs
+    for its airframes on the map's base scenario: if the rule changes, so must the file (and docs/study.md)."""
+    from experiments.apps.gain_design import lateral_design
+    from experiments.simulation.config import load_config
+
+    spec = yaml.safe_load((REPO / "experiments" / "sweeps" / "study_map_kd_auto.yaml").read_text())
+    base = REPO / "experiments" / "configs" / "turbulence_light.yaml"
+    designed = set()
+    for a in spec["airframes"]:
+        design, flown = lateral_design(load_config(base, [f"jsbsim.aircraft={a}"]))
+        designed.add(round(design.kd, 3))
+        damper = spec.get("airframe_set", {}).get(a, {}).get("autopilot.yaw_damper_fraction", 0.0)
+        assert damper == flown.autopilot.yaw_damper_fraction, a
+    assert designed == set(spec["kd"])
+
+
+def test_the_damped_cell_docs_study_states_is_re_flown(tmp_path):
+    """docs/study.md's row for the heavy wing flown as kd auto flies it (the yaw damper, kd 0.527), calm mean
+    wind: its 6-DOF and kinematic medians and the paired time error, re-flown on the kd-auto map's file."""
+    import re
+
+    text = (REPO / "docs" / "study.md").read_text()
+    m = re.search(r"\| wing15_heavy \+ damper, 0\.527 \| ([\d.]+) / ([\d.]+), ([+-]\d+) %, ([+-]\d+) % \|", text)
+    assert m, "docs/study.md no longer states the damped heavy wing's calm-air cell"
+    six, kin, err, band_err = float(m.group(1)), float(m.group(2)), int(m.group(3)), int(m.group(4))
+    spec = yaml.safe_load((REPO / "experiments" / "sweeps" / "study_map_kd_auto.yaml").read_text())
+    spec.update({"base": str(REPO / "experiments" / "configs" / "turbulence_light.yaml"),
+                 "airframes": ["wing15_heavy"], "wind_mps": [0.0], "kd": [0.527]})
+    path = tmp_path / "cell.yaml"
+    path.write_text(yaml.safe_dump(spec, sort_keys=False))
+    _, ds, (c,) = run_map(load_map(path), tmp_path / "out", workers=1)
+    assert c.n == 5 and c.six_converged == c.kin_converged == 5
+    assert abs(c.six[0] - six) <= 0.1 + 1e-9 and abs(c.kin[0] - kin) <= 0.1 + 1e-9
+    assert round(100 * c.error[0]) == err and round(100 * c.band_error[0]) == band_err
+    # the run flew the damper (the map's airframe_set), as the rule designs it
+    cfg = yaml.safe_load(ds.attrs["map_file"])
+    assert cfg["airframe_set"]["wing15_heavy"]["autopilot.yaw_damper_fraction"] == 0.5
