@@ -15,7 +15,7 @@ trajectory:
   direction: cw       # the paper's E circulates clockwise (Paparazzi s = +1)
 guidance:
   ke: 1.0e-3          # 1/m^2 on phi = dx^2 + dy^2 - R^2 (Paparazzi's normalised ke = 1 is 1/R^2 = 1.1e-3)
-  kd: 0.8             # 1/s; 1.0 makes this wing oscillate in bank (its roll loop lags), 0.8 flies both models alike
+  kd: 0.8             # 1/s; on jsbsim it flies alike up to 1.2, slows from 1.3, limit-cycles in bank from 1.6 (docs/gain_design.md)
   max_bank_deg: 40.0  # small-wing roll setpoint limit (0.6-0.8 rad)
 formation:
   engage_s: 20.0      # the aircraft are on the circle by then
