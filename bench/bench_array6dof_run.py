@@ -15,8 +15,11 @@ Then where the array6dof loop's time goes, per part (a second, instrumented run 
 vehicle's one compiled call per control tick (sensors, autopilot, mixing, commands, the twin's frames and
 reads), the Python of the vehicle's step around it, the logged reads (log values, wind), and the rest of
 the run loop (guidance, formation nodes and radio, GPS, recorder); the twin's frames inside the compiled
-call timed apart (its frame kernel run k frames in one compiled call), and ``Fleet.run()`` by cProfile
-on a bare fleet (the frame kernel's call from Python, as the jsbsim-style path makes it).
+call timed apart (its frame kernel run k frames in one compiled call, from a flying state), the whole
+compiled tick's work made inside compiled code against the same call made from Python (what no Python
+at all would leave), the ticks at which some Python block has work due (what compiled stepping between
+them would leave), and ``Fleet.run()`` by cProfile on a bare fleet (the frame kernel's call from Python,
+as the jsbsim-style path makes it).
 
     python bench/bench_array6dof_run.py [--rounds 3]
 """
@@ -124,23 +127,126 @@ def parts(cfg) -> tuple[dict, dict, float]:
     return out, t.calls, r.loop_s
 
 
-def compiled_frame_us(cfg, k: int = 2000) -> float:
+def compiled_frame_us(cfg, k: int = 200) -> float:
     """Microseconds per frame of the twin's frame kernel run inside compiled code (no call overhead):
-    ``_tick_kernel`` with k frames in one call, the commands at trim."""
-    from experiments.simulation.vehicles import VEHICLES
+    ``_tick_kernel`` with k frames in one call, from the wings as they fly after 30 s of the run (closed
+    loop), the last commands held. Held much longer than k frames the open-loop wing leaves its trim and
+    the frames grow costlier (2000 frames from the initial conditions with the elevons at 0: 8.6 us against
+    3.6 us for the first 200), so the figure is the best of 3 short stretches."""
     from fdm.array6dof_wings import _tick_kernel
 
-    v = VEHICLES["array6dof"](cfg)
+    v = _flown(cfg, 30.0).vehicles
     w = v.fleet
-    cmd = np.ascontiguousarray(np.array([w._duty * 0.0, w._duty * 0.0, np.full(w.n, 0.5)]))
+    cmd = np.ascontiguousarray(v._cmd3.copy())
     out = np.zeros((13, w.n))
-    w.tick_done(_tick_kernel(cmd, *w.tick_args(1), out), 1, out)  # the IC's first frame (Python path)
+    w.tick_done(_tick_kernel(cmd, *w.tick_args(1), out), 1, out)  # compiled for these types, off the clock
     best = math.inf
     for _ in range(3):
         t0 = time.perf_counter()
         w.tick_done(_tick_kernel(cmd, *w.tick_args(k), out), k, out)
         best = min(best, (time.perf_counter() - t0) / k * 1e6)
     return best
+
+
+def _flown(cfg, duration_s: float):
+    """The run's parts after flying duration_s of it (closed loop), and the run."""
+    from experiments.simulation.runner import build_run, fly
+
+    run = build_run(cfg.model_copy(update={"duration_s": duration_s}))
+
+    class _Bar:
+        n = 0
+
+        def update(self, k):
+            pass
+
+    fly(run, _Bar())
+    return run
+
+
+def control_tick_us(cfg, k: int = 300) -> tuple[float, float]:
+    """(us per control tick of the vehicle's compiled call made from Python, as ``step`` makes it, with the
+    twin's bookkeeping around it; us per tick of the same compiled call made k times inside compiled code):
+    the difference is the call's cost from Python (its 38 arguments unboxed), not work. From the wings as
+    they fly after 30 s, the last setpoints and noise draws held."""
+    from numba import njit
+
+    import experiments.simulation.vehicles.array6dof as A6
+
+    v = _flown(cfg, 30.0).vehicles
+    w, ap = v.fleet, v.autopilot
+    tecs, consts, state, first = ap.kernel_state()
+    draws = v.sensors.draws()
+    head = (v.dt_s, first, tecs, consts, state, v._sp, v._sensed, v._cols, v._bias, v._std, draws, v._cmd5, v._cmd3)
+    n_sub = v.substeps
+    tick = A6._CONTROL_TICK
+    best_py = math.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        for _ in range(k):
+            w.tick_done(tick(*head, *w.tick_args(n_sub), v._sensed), n_sub, v._sensed)
+        best_py = min(best_py, (time.perf_counter() - t0) / k * 1e6)
+
+    @njit
+    def many(n, args):
+        r = tick(*args)
+        for _ in range(n - 1):
+            r = tick(*args)
+        return r
+
+    args = (*head, *w.tick_args(n_sub), v._sensed)
+    many(1, args)  # compiled, off the clock
+    t0 = time.perf_counter()
+    many(k, args)
+    return best_py, (time.perf_counter() - t0) / k * 1e6
+
+
+def event_ticks(cfg) -> tuple[int, int, int]:
+    """(control ticks, ticks at which a Python block has work: the GVF, the log, a radio delivery, a formation
+    task or a new GPS fix, of which not GVF ticks): a run loop that stepped the wings in compiled code from one
+    such tick to the next would still run Python at these."""
+    from experiments.simulation.runner import build_run, fly
+
+    run = build_run(cfg)
+    f, g = run.formation, run.gps
+    hit: set[int] = set()
+    deliver, due, update = f.radio.deliver, f.clock.due, g.update
+
+    def deliver_(tick):
+        out = deliver(tick)
+        if out:
+            hit.add(tick)
+        return out
+
+    def due_(tick):
+        out = due(tick)
+        if len(out):
+            hit.add(tick)
+        return out
+
+    last = [None]
+
+    def update_(k, *a):
+        r = update(k, *a)
+        now = np.nan_to_num(np.asarray(g.fix_time_s, dtype=float), nan=-1.0)
+        if last[0] is not None and not np.array_equal(now, last[0]):
+            hit.add(k)
+        last[0] = now
+        return r
+
+    f.radio.deliver, f.clock.due, g.update = deliver_, due_, update_
+
+    class _Bar:
+        n = 0
+
+        def update(self, k):
+            pass
+
+    fly(run, _Bar())
+    n = run.n_steps
+    gvf = set(np.nonzero(run.is_guidance[:n])[0].tolist())
+    every = gvf | set(range(0, n + 1, run.log_every)) | hit
+    return n, len(every), len(every - gvf)
 
 
 def fleet_profile(cfg, frames: int = 6000) -> list[tuple[str, float, int]]:
@@ -233,6 +339,14 @@ def main() -> None:
     fr = us * frames * 1e-6
     print(f"  of the compiled tick, the twin's frames (kernel alone, {us:.2f} us per frame of {n} wings, best of 3):"
           f" {fr:.3f} s  {fr / loop * 100:5.1f} %  {fr / ticks * 1e6:7.1f} us per tick")
+    py_us, work_us = control_tick_us(cfg_a)
+    print(f"  the compiled tick's work (made inside compiled code): {work_us:.1f} us per tick, {work_us * ticks * 1e-6:.3f} s"
+          f" = {work_us * ticks * 1e-6 / med['bare']:.2f}x bare; made from Python with the twin's bookkeeping:"
+          f" {py_us:.1f} us per tick (the call's {py_us - work_us:.1f} us: 38 arguments unboxed)")
+    n_t, n_ev, n_other = event_ticks(cfg_a)
+    print(f"  ticks with Python work due (the GVF, the log, a radio delivery, a formation task, a GPS fix): {n_ev} of"
+          f" {n_t} ({100 * n_ev / n_t:.0f} %; {n_other} besides the GVF's): stepping the wings in compiled code"
+          f" between them would leave {100 * (n_t - n_ev) / n_t:.0f} % of the ticks without Python")
     prof = fleet_profile(cfg_a)
     total = sum(r[1] for r in prof)
     print(f"Fleet.run() alone, cProfile ({n} wings; {total:.1f} us per frame under the profiler), top parts:")
