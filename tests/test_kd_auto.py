@@ -361,3 +361,21 @@ def test_imav2017_with_kd_auto_converges_within_45_s_on_jsbsim(tmp_path, name):
     assert code == 0 and s["status"] == "ok" and s["model"] == "jsbsim"
     assert s["convergence_time_s"] is not None and s["convergence_time_s"] <= TARGET_S, (s["convergence_time_s"],
                                                                                            s["convergence_note"])
+
+
+def test_the_aircraft_report_gives_the_design_of_the_airframe(tmp_path):
+    """aircraft-report's guidance_design is the rule's on imav2017 (with the damper it turns on for the heavy
+    wing), for a shipped airframe and for a user's folder anywhere (a copy of wing15: wing15's design)."""
+    from experiments.apps.aircraft_report import guidance_design, guidance_line
+
+    from .test_own_aircraft import _own_aircraft
+
+    g = guidance_design("wing15_heavy")
+    d, flown = gain_design.lateral_design(member("wing15_heavy"))
+    assert g["kd"] == d.kd and g["yaw_damper_fraction"] == flown.autopilot.yaw_damper_fraction == 0.5
+    assert g["zeta_peak_without_damper"] < gain_design.ZETA_ONSET <= g["zeta_at_kd"]
+    assert f"kd {d.kd:.3f} 1/s, yaw damper 0.5" in guidance_line(g)
+    plane = _own_aircraft(tmp_path)
+    mine = guidance_design(plane.name, plane.parent)
+    assert "error" not in mine and mine["yaw_damper_fraction"] == 0.0
+    assert mine["kd"] == pytest.approx(gain_design.auto_kd(member("wing15")).kd, rel=1e-9)

@@ -254,6 +254,43 @@ def _finite(x):
     return x
 
 
+GUIDANCE_SCENARIO = Path(__file__).resolve().parents[1] / "configs" / "imav2017.yaml"
+
+
+def guidance_design(model: str, aircraft_dir: Path | None = None) -> dict:
+    """What ``guidance.kd: auto`` designs for this airframe on the paper's scenario and autopilot
+    (configs/imav2017.yaml; experiments.apps.gain_design, docs/gain_design.md): the gain, the yaw damper the
+    rule turns on (0: off), the closed-loop dutch roll it reads. ``error``: why it could not be made."""
+    from experiments.apps.gain_design import ONSET_MARGIN, ZETA_ONSET, auto_kd, lateral_design
+    from experiments.simulation.config import load_config
+
+    own = aircraft_dir is not None and Path(aircraft_dir).resolve() != DEFAULT_AIRCRAFT_DIR.resolve()
+    aircraft = str(Path(aircraft_dir) / model) if own else model
+    out = {"scenario": "experiments/configs/imav2017.yaml", "zeta_onset": ZETA_ONSET, "onset_margin": ONSET_MARGIN}
+    try:
+        cfg = load_config(GUIDANCE_SCENARIO, [f"jsbsim.aircraft={aircraft}"])
+        undamped = auto_kd(cfg)
+        d, flown = lateral_design(cfg)
+    except Exception as err:  # noqa: BLE001 - a design that does not close: the report says why, and goes on
+        return {**out, "error": f"{type(err).__name__}: {err}"}
+    return {**out, "kd": d.kd, "yaw_damper_fraction": flown.autopilot.yaw_damper_fraction,
+            "kd_onset": None if not d.feasible else d.kd_onset, "kd_peak": d.kd_peak, "zeta_peak": d.zeta_peak,
+            "zeta_at_kd": d.zeta_at_kd, "kd_max": d.kd_max, "dutch_roll_wn_rps": d.dutch_roll_wn_rps,
+            "dutch_roll_zeta": d.dutch_roll_zeta, "zeta_peak_without_damper": undamped.zeta_peak}
+
+
+def guidance_line(g: dict) -> str:
+    """The report's summary line for ``guidance_design``."""
+    if "error" in g:
+        return f"  guidance.kd auto (imav2017): not designed ({g['error']})"
+    why = (f"; without the damper the closed-loop dutch roll's damping peaks at {g['zeta_peak_without_damper']:.3f}"
+           f" < {g['zeta_onset']}" if g["yaw_damper_fraction"] > 0.0 else "")
+    return (f"  guidance.kd auto (imav2017): kd {g['kd']:.3f} 1/s, yaw damper {g['yaw_damper_fraction']:g}; onset "
+            + ("none" if g["kd_onset"] is None else f"{g['kd_onset']:.3f}")
+            + f", kd_max {g['kd_max']:.2f}, dutch roll {g['dutch_roll_wn_rps']:.2f} rad/s zeta"
+            f" {g['dutch_roll_zeta']:.3f}{why}")
+
+
 def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None) -> tuple[dict, dict]:
     """All report figures (JSON-ready dict) plus the series the plots need."""
     aircraft_dir = Path(aircraft_dir) if aircraft_dir is not None else DEFAULT_AIRCRAFT_DIR
@@ -322,6 +359,9 @@ def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None)
                            "alpha_stall_deg with the elevons neutral",
             "endurance_mission_min": "the mission profile 'mission' from full charge to cut-off, less the reserve "
                                      "(fraction of the energy drawn) at the circling power",
+            "guidance_design": "guidance.kd: auto on experiments/configs/imav2017.yaml's scenario and autopilot "
+                               "(docs/gain_design.md): kd (1/s), the yaw damper the rule turns on (0: off), the "
+                               "closed-loop dutch roll's onset gain, peak and the closed roll loop's dutch roll",
         },
         "conditions": {
             "origin_alt_m": p.origin.alt_m, "height_m": 100.0, "air_density_kg_m3": rho,
@@ -370,6 +410,7 @@ def compute_report(model: str = DEFAULT_MODEL, aircraft_dir: Path | None = None)
                   for m in mode_list],
         "state_matrix": {"states": ["u", "v", "w", "p", "q", "r", "phi", "theta"],
                          "A": a_mat.tolist()},
+        "guidance_design": guidance_design(model, aircraft_dir),
     }
     series = {"trims": trims, "prop": prop, "turn_cw": turn_cw, "turn_ccw": turn_ccw,
               "cruise": cruise, "cruise_2p": cruise_2p, "bat1": w.battery.params,
@@ -529,6 +570,8 @@ def summary(r: dict) -> str:
         f"{k} {v:.4g}" for k, v in r["derivatives"].items() if k not in ("airspeed_mps", "alpha_deg")))
     for m in r["modes"]:
         lines.append(f"  mode {m['name']:12s} {m['real']:8.3f} {m['imag']:+8.3f}j 1/s")
+    if "guidance_design" in r:
+        lines.append(guidance_line(r["guidance_design"]))
     return "\n".join(lines)
 
 
