@@ -379,3 +379,20 @@ def test_the_aircraft_report_gives_the_design_of_the_airframe(tmp_path):
     mine = guidance_design(plane.name, plane.parent)
     assert "error" not in mine and mine["yaw_damper_fraction"] == 0.0
     assert mine["kd"] == pytest.approx(gain_design.auto_kd(member("wing15")).kd, rel=1e-9)
+
+
+def test_a_design_that_cannot_be_made_is_one_config_line(tmp_path, capsys, monkeypatch):
+    """A course loop the rule cannot follow (here: the root never converging) is a config error naming
+    guidance.kd and the aircraft, exit 2, not a traceback."""
+    def lost(c, kd, s0):
+        raise ArithmeticError(f"the closed-loop dutch roll at kd {kd:g} did not converge")
+
+    monkeypatch.setattr(gain_design, "closed_loop_pole", lost)
+    monkeypatch.setattr(gain_design, "_memo", {})
+    out = tmp_path / "run"
+    assert main(["run", str(IMAV), "--out", str(out), "--set", "guidance.kd=auto", "--set",
+                 "jsbsim.aircraft=wing15_sm05", "--quiet"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("config error: guidance.kd: auto: no design for wing15_sm05: the"
+                                                " closed-loop dutch roll at kd") and err[0].endswith("did not converge")
+    assert not out.exists()

@@ -348,7 +348,12 @@ def resolve_kd(cfg):
         from experiments.simulation.config import ConfigError
 
         raise ConfigError("guidance.kd: auto is designed for the implicit field (guidance.field implicit)")
-    design, cfg = lateral_design(cfg)
+    try:
+        design, cfg = lateral_design(cfg)
+    except (ArithmeticError, ValueError, np.linalg.LinAlgError) as err:  # a loop the rule cannot follow
+        from experiments.simulation.config import ConfigError
+
+        raise ConfigError(f"guidance.kd: auto: no design for {cfg.jsbsim.aircraft}: {err}") from None
     if not design.feasible:
         import warnings
 
