@@ -148,19 +148,19 @@ def compiled_frame_us(cfg, k: int = 200) -> float:
     return best
 
 
+class _NoBar:
+    n = 0
+
+    def update(self, k):
+        pass
+
+
 def _flown(cfg, duration_s: float):
-    """The run's parts after flying duration_s of it (closed loop), and the run."""
+    """The run's parts after flying duration_s of it (closed loop)."""
     from experiments.simulation.runner import build_run, fly
 
     run = build_run(cfg.model_copy(update={"duration_s": duration_s}))
-
-    class _Bar:
-        n = 0
-
-        def update(self, k):
-            pass
-
-    fly(run, _Bar())
+    fly(run, _NoBar())
     return run
 
 
@@ -235,14 +235,7 @@ def event_ticks(cfg) -> tuple[int, int, int]:
         return r
 
     f.radio.deliver, f.clock.due, g.update = deliver_, due_, update_
-
-    class _Bar:
-        n = 0
-
-        def update(self, k):
-            pass
-
-    fly(run, _Bar())
+    fly(run, _NoBar())
     n = run.n_steps
     gvf = set(np.nonzero(run.is_guidance[:n])[0].tolist())
     every = gvf | set(range(0, n + 1, run.log_every)) | hit
