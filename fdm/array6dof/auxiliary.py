@@ -130,17 +130,9 @@ def _aux_hot(x, i, wind, o):
     return t, pr, rho
 
 
-@nb.njit(cache=True)
-def _aux_cold(x, i, o, t, pr, rho):
-    """The rest of FGAuxiliary::Run and FGPropagate's / FGInertial's reported values."""
-    ex, ey, ez = x[i, R_EC], x[i, R_EC + 1], x[i, R_EC + 2]
-    rad, lon, latc, slon, clon, slat, clat = ecef_geocentric(ex, ey, ez)
-    slr = sea_level_radius(clat)
-    latg, altg = ecef_geodetic(ex, ey, ez)
-    tl2b = _get9(x, i, TL2B)
-    u, v, w = x[i, UVW], x[i, UVW + 1], x[i, UVW + 2]
-    p, q, r = x[i, PQR], x[i, PQR + 1], x[i, PQR + 2]
-    # Euler angles of qAttitudeLocal (= Tl2b) and their rates
+@nb.njit(cache=True, inline="always")
+def _euler(tl2b):
+    """The Euler angles of qAttitudeLocal from its matrix Tl2b (row-major 9): phi, theta, psi in [0, 2 pi)."""
     if tl2b[8] == 0.0:
         phi = 0.5 * math.pi
     else:
@@ -157,6 +149,21 @@ def _aux_cold(x, i, o, t, pr, rho):
         psi = math.atan2(tl2b[1], tl2b[0])
         if psi < 0.0:
             psi += 2.0 * math.pi
+    return phi, tht, psi
+
+
+@nb.njit(cache=True)
+def _aux_cold(x, i, o, t, pr, rho):
+    """The rest of FGAuxiliary::Run and FGPropagate's / FGInertial's reported values."""
+    ex, ey, ez = x[i, R_EC], x[i, R_EC + 1], x[i, R_EC + 2]
+    rad, lon, latc, slon, clon, slat, clat = ecef_geocentric(ex, ey, ez)
+    slr = sea_level_radius(clat)
+    latg, altg = ecef_geodetic(ex, ey, ez)
+    tl2b = _get9(x, i, TL2B)
+    u, v, w = x[i, UVW], x[i, UVW + 1], x[i, UVW + 2]
+    p, q, r = x[i, PQR], x[i, PQR + 1], x[i, PQR + 2]
+    # Euler angles of qAttitudeLocal (= Tl2b) and their rates
+    phi, tht, psi = _euler(tl2b)
     sphi, cphi = math.sin(phi), math.cos(phi)
     stht, ctht = -tl2b[2], math.cos(tht)
     thtd = q * cphi - r * sphi
@@ -239,22 +246,7 @@ def _aux_warm(x, i, o, euler):
     if not euler:
         return
     tl2b = _get9(x, i, TL2B)
-    if tl2b[8] == 0.0:
-        phi = 0.5 * math.pi
-    else:
-        phi = math.atan2(tl2b[5], tl2b[8])
-    if tl2b[2] < -1.0:
-        tht = 0.5 * math.pi
-    elif tl2b[2] > 1.0:
-        tht = -0.5 * math.pi
-    else:
-        tht = math.asin(-tl2b[2])
-    if tl2b[0] == 0.0:
-        psi = 0.5 * math.pi
-    else:
-        psi = math.atan2(tl2b[1], tl2b[0])
-        if psi < 0.0:
-            psi += 2.0 * math.pi
+    phi, tht, psi = _euler(tl2b)
     o[i, _I_PHI], o[i, _I_PHI + 1], o[i, _I_PHI + 2] = phi, tht, psi
 
 
