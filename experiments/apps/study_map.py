@@ -239,50 +239,32 @@ def map_dataset(study: StudyMap, rows: list[dict]):
     data["status"] = (MAP_KEYS, status.astype(str), {"long_name": "summary.json's status ('' where not flown)"})
     data["run_id"] = (MAP_KEYS, run_id.astype(str), {"long_name": "the run's folder under runs/"})
     ds = xr.Dataset(data, coords={k: (k, v.astype(str) if v.dtype == object else v) for k, v in coords.items()})
+    plain, damped = kd_auto(study)
     ds.attrs.update({"map_file": study.path.read_text(), "six_dof_model": SIX, "within_fraction": WITHIN,
-                     "kd_auto_json": json.dumps(kd_auto(study)),
-                     "kd_auto_damper_json": json.dumps(kd_auto_damper(study))})
+                     "kd_auto_json": json.dumps(plain), "kd_auto_damper_json": json.dumps(damped)})
     return ds
 
 
-def _base_configs(study: StudyMap) -> dict:
-    """Each airframe's map config (its 6-DOF run's) with guidance.kd auto and the autopilot as the map flies it."""
-    out = {}
+def kd_auto(study: StudyMap) -> tuple[dict[str, float | None], dict[str, float | None]]:
+    """Per airframe in the map's base scenario, the gain ``guidance.kd: auto`` designs on the map's own
+    autopilot (None where the design cannot be made), and, where the map flies the airframe without the yaw
+    damper and no kd keeps its dutch roll damped, the gain the rule flies with the damper it turns on (off
+    this map's autopilot; None elsewhere). The first is the one the map's own rows can be read against."""
+    from experiments.apps.gain_design import auto_kd, lateral_design
+
+    plain, damped = {}, {}
     for a in study.airframes:
         run = next(r for r in study.sweep.runs if r.parameters["airframe"] == a and r.parameters["model"] == SIX)
-        out[a] = parse_config(yaml.safe_load(run.config_yaml))
-    return out
-
-
-def kd_auto(study: StudyMap) -> dict[str, float | None]:
-    """The gain ``guidance.kd: auto`` designs for each airframe in the map's base scenario, on the map's
-    autopilot (None where the design cannot be made). Where the rule would turn the yaw damper on
-    (``kd_auto_damper``), this is its gain without it, the one the map's own rows can be read against."""
-    from experiments.apps.gain_design import auto_kd
-
-    out = {}
-    for a, cfg in _base_configs(study).items():
+        cfg = parse_config(yaml.safe_load(run.config_yaml))
         try:
-            out[a] = round(float(auto_kd(cfg).kd), 4)
-        except Exception:  # noqa: BLE001 - a design that does not close: the map says so, it still draws
-            out[a] = None
-    return out
-
-
-def kd_auto_damper(study: StudyMap) -> dict[str, float | None]:
-    """Where the map's airframes fly without the yaw damper and no kd keeps their dutch roll damped: the
-    gain ``guidance.kd: auto`` flies with the damper it turns on (off this map's autopilot); None elsewhere."""
-    from experiments.apps.gain_design import lateral_design
-
-    out = {}
-    for a, cfg in _base_configs(study).items():
-        try:
+            plain[a] = round(float(auto_kd(cfg).kd), 4)
             d, flown = lateral_design(cfg, allow_damper=cfg.autopilot.yaw_damper_fraction == 0.0)
-        except Exception:  # noqa: BLE001 - as kd_auto
-            out[a] = None
+        except Exception:  # noqa: BLE001 - a design that does not close: the map says so, it still draws
+            plain.setdefault(a, None)
+            damped[a] = None
             continue
-        out[a] = round(float(d.kd), 4) if flown is not cfg else None
-    return out
+        damped[a] = round(float(d.kd), 4) if flown is not cfg else None
+    return plain, damped
 
 
 def _quantiles(x: np.ndarray) -> tuple[float, float, float]:
